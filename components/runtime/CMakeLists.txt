@@ -1,0 +1,12 @@
+# DDS glue: participants from XML profiles, typed pub/sub, QoS per topic class, the tick
+# synchroniser, parameter files, logging, shutdown, and IDL <-> plain type conversions.
+groove_add_component(runtime
+  SOURCES
+    src/log.cpp src/shutdown.cpp src/parameters.cpp src/command_line.cpp
+    src/participant.cpp src/message_registry.cpp src/qos.cpp
+    src/hal_conversions.cpp src/control_conversions.cpp src/estimation_conversions.cpp
+    src/planning_conversions.cpp src/operator_conversions.cpp src/system_conversions.cpp
+    src/sim_conversions.cpp
+  DEPS groove::msgs groove::types Eigen3::Eigen yaml-cpp)
+target_compile_definitions(groove_runtime PRIVATE
+  GROOVE_DEFAULT_DDS_PROFILES_FILE="${GROOVE_SOURCE_ROOT}/deploy/dds/localhost.xml")

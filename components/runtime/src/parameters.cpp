@@ -1,0 +1,255 @@
+#include "groove/runtime/parameters.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace groove::runtime {
+namespace {
+
+std::vector<std::string> split_key(std::string_view key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    const std::size_t dot = key.find('.', start);
+    const std::size_t end = dot == std::string_view::npos ? key.size() : dot;
+    parts.emplace_back(key.substr(start, end - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::string scalar_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+void collect_leaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string name = entry.first.as<std::string>();
+      collect_leaves(entry.second, prefix.empty() ? name : prefix + "." + name, out);
+    }
+  } else {
+    out.push_back(prefix);
+  }
+}
+
+}  // namespace
+
+Parameters::Parameters(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
+
+Parameters Parameters::load(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ParameterError(path + ": cannot open parameter file: " + std::strerror(errno));
+  std::stringstream text;
+  text << file.rdbuf();
+  return parse(text.str(), path);
+}
+
+Parameters Parameters::parse(std::string_view yaml_text, std::string source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::ParserException& error) {
+    throw ParameterError(source + ":" + std::to_string(error.mark.line + 1) + ":" +
+                         std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw ParameterError(source + ": the top level must be a map of keys");
+  return Parameters(root, std::move(source));
+}
+
+void Parameters::apply_override(std::string_view assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string_view::npos || equals == 0) {
+    throw ParameterError("override '" + std::string(assignment) + "': expected key=value");
+  }
+  const std::string_view key = assignment.substr(0, equals);
+  const std::string value_text(assignment.substr(equals + 1));
+  if (!find(key)) {
+    throw ParameterError(source_ + ": override of unknown key '" + std::string(key) + "'");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::ParserException& error) {
+    throw ParameterError("override '" + std::string(assignment) + "': value is not valid YAML: " + error.msg);
+  }
+  const auto parts = split_key(key);
+  YAML::Node node = root_;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) node.reset(node[parts[i]]);
+  node[parts.back()] = value;
+}
+
+std::optional<YAML::Node> Parameters::find(std::string_view key) const {
+  YAML::Node current = root_;
+  for (const auto& part : split_key(key)) {
+    if (!current.IsMap()) return std::nullopt;
+    const YAML::Node child = static_cast<const YAML::Node&>(current)[part];
+    if (!child.IsDefined()) return std::nullopt;
+    current.reset(child);
+  }
+  return current;
+}
+
+bool Parameters::has(std::string_view key) const { return find(key).has_value(); }
+
+YAML::Node Parameters::require(std::string_view key) const {
+  std::optional<YAML::Node> node = find(key);
+  if (!node) fail(key, "missing (required)");
+  return *node;
+}
+
+void Parameters::fail(std::string_view key, const std::string& problem) const {
+  throw ParameterError(source_ + ": key '" + std::string(key) + "': " + problem);
+}
+
+void Parameters::mark_used(std::string_view key, const YAML::Node& node) const {
+  used_.insert_or_assign(std::string(key), scalar_text(node));
+}
+
+double Parameters::to_double(std::string_view key, const YAML::Node& node, Range range) const {
+  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not a number");
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
+    fail(key, "value '" + text + "' is not a finite number");
+  }
+  if (value < range.min || value > range.max) {
+    std::ostringstream problem;
+    problem << "value " << text << " is outside [" << range.min << ", " << range.max << "]";
+    fail(key, problem.str());
+  }
+  return value;
+}
+
+double Parameters::get_double(std::string_view key, Range range) const {
+  const YAML::Node node = require(key);
+  const double value = to_double(key, node, range);
+  mark_used(key, node);
+  return value;
+}
+
+double Parameters::get_double(std::string_view key, double fallback, Range range) const {
+  if (!has(key)) {
+    used_.insert_or_assign(std::string(key), std::to_string(fallback) + " (default)");
+    return fallback;
+  }
+  return get_double(key, range);
+}
+
+std::int64_t Parameters::get_int(std::string_view key, std::int64_t min, std::int64_t max) const {
+  const YAML::Node node = require(key);
+  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not an integer");
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    fail(key, "value '" + text + "' is not an integer");
+  }
+  if (value < min || value > max) {
+    fail(key, "value " + text + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  mark_used(key, node);
+  return value;
+}
+
+std::int64_t Parameters::get_int(std::string_view key, std::int64_t fallback, std::int64_t min,
+                                 std::int64_t max) const {
+  if (!has(key)) {
+    used_.insert_or_assign(std::string(key), std::to_string(fallback) + " (default)");
+    return fallback;
+  }
+  return get_int(key, min, max);
+}
+
+bool Parameters::get_bool(std::string_view key) const {
+  const YAML::Node node = require(key);
+  const std::string text = node.IsScalar() ? node.Scalar() : scalar_text(node);
+  bool value = false;
+  if (text == "true") {
+    value = true;
+  } else if (text != "false") {
+    fail(key, "value '" + text + "' is not a boolean (true or false)");
+  }
+  mark_used(key, node);
+  return value;
+}
+
+bool Parameters::get_bool(std::string_view key, bool fallback) const {
+  if (!has(key)) {
+    used_.insert_or_assign(std::string(key), std::string(fallback ? "true" : "false") + " (default)");
+    return fallback;
+  }
+  return get_bool(key);
+}
+
+std::string Parameters::get_string(std::string_view key) const {
+  const YAML::Node node = require(key);
+  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not a string");
+  mark_used(key, node);
+  return node.Scalar();
+}
+
+std::string Parameters::get_string(std::string_view key, std::string fallback) const {
+  if (!has(key)) {
+    used_.insert_or_assign(std::string(key), fallback + " (default)");
+    return fallback;
+  }
+  return get_string(key);
+}
+
+std::string Parameters::get_choice(std::string_view key, const std::vector<std::string>& allowed) const {
+  const std::string value = get_string(key);
+  for (const auto& choice : allowed) {
+    if (value == choice) return value;
+  }
+  std::string list;
+  for (const auto& choice : allowed) list += (list.empty() ? "" : ", ") + choice;
+  fail(key, "value '" + value + "' is not one of: " + list);
+}
+
+Eigen::Vector3d Parameters::get_vector3(std::string_view key, Range range) const {
+  const auto values = get_doubles(key, 3, range);
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+std::vector<double> Parameters::get_doubles(std::string_view key, std::size_t size, Range range) const {
+  const YAML::Node node = require(key);
+  if (!node.IsSequence() || node.size() != size) {
+    fail(key, "value '" + scalar_text(node) + "' is not a list of " + std::to_string(size) + " numbers");
+  }
+  std::vector<double> values;
+  values.reserve(size);
+  for (std::size_t i = 0; i < size; ++i) {
+    values.push_back(to_double(std::string(key) + "[" + std::to_string(i) + "]", node[i], range));
+  }
+  mark_used(key, node);
+  return values;
+}
+
+void Parameters::require_all_used() const {
+  std::vector<std::string> leaves;
+  collect_leaves(root_, "", leaves);
+  for (const auto& leaf : leaves) {
+    if (used_.count(leaf) == 0) fail(leaf, "unknown parameter (not read by this process)");
+  }
+}
+
+std::string Parameters::describe() const {
+  std::string text;
+  for (const auto& [key, value] : used_) text += key + " = " + value + "\n";
+  return text;
+}
+
+}  // namespace groove::runtime

@@ -1,0 +1,89 @@
+#include "groove/runtime/participant.hpp"
+
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "groove/runtime/log.hpp"
+#include "message_registry.hpp"
+
+namespace groove::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+std::string environment_or(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? std::string(value) : fallback;
+}
+
+}  // namespace
+
+DdsOptions dds_options_from_environment() {
+  DdsOptions options;
+  const std::string domain = environment_or("GROOVE_DOMAIN_ID", "0");
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(domain.c_str(), &end, 10);
+  if (domain.empty() || *end != '\0' || value > 232) {
+    throw std::runtime_error("GROOVE_DOMAIN_ID: '" + domain + "' is not a DDS domain id (0..232)");
+  }
+  options.domain_id = static_cast<std::uint32_t>(value);
+  options.profiles_file = environment_or("GROOVE_DDS_PROFILES_FILE", GROOVE_DEFAULT_DDS_PROFILES_FILE);
+  options.profile = environment_or("GROOVE_DDS_PROFILE", "groove_localhost");
+  return options;
+}
+
+Participant::Participant(const DdsOptions& options, const std::string& name)
+    : options_(options), name_(name) {
+  register_message_type_objects();
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(options_.profiles_file) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(options_.profiles_file + ": cannot load the DDS XML profiles file");
+  }
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  if (factory->get_participant_qos_from_profile(options_.profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(options_.profiles_file + ": no participant profile named '" +
+                             options_.profile + "'");
+  }
+  qos.name(name_);
+  participant_ = factory->create_participant(options_.domain_id, qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create the DDS participant '" + name_ + "' (profile '" +
+                             options_.profile + "' of " + options_.profiles_file +
+                             "); with security on, check the identity and permissions");
+  }
+  GROOVE_LOG_INFO("DDS participant '%s' on domain %u, profile '%s' (%s)", name_.c_str(),
+                  options_.domain_id, options_.profile.c_str(), options_.profiles_file.c_str());
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic& Participant::topic(const std::string& topic_name, dds::TypeSupport type) {
+  if (participant_->find_type(type.get_type_name()).empty()) {
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("cannot register DDS type " + type.get_type_name());
+    }
+  }
+  if (auto* existing = participant_->lookup_topicdescription(topic_name)) {
+    auto* topic = dynamic_cast<dds::Topic*>(existing);
+    if (topic == nullptr || topic->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("topic '" + topic_name + "' already exists with another type");
+    }
+    return *topic;
+  }
+  dds::Topic* topic = participant_->create_topic(topic_name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("cannot create DDS topic '" + topic_name + "'");
+  return *topic;
+}
+
+}  // namespace groove::runtime

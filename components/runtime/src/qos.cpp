@@ -1,0 +1,55 @@
+#include "groove/runtime/qos.hpp"
+
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+
+namespace groove::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+struct ClassQos {
+  dds::ReliabilityQosPolicyKind reliability;
+  dds::DurabilityQosPolicyKind durability;
+  int depth;
+};
+
+ClassQos class_qos(QosClass qos_class) {
+  switch (qos_class) {
+    case QosClass::kControlStream: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
+    case QosClass::kStatus: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 4};
+    case QosClass::kRequest: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 16};
+    case QosClass::kLatched: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+  }
+  return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+}
+
+}  // namespace
+
+dds::DataWriterQos writer_qos(QosClass qos_class) {
+  const ClassQos c = class_qos(qos_class);
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = c.reliability;
+  qos.durability().kind = c.durability;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = c.depth;
+  qos.data_sharing().off();
+  // Preallocated history: no allocation per sample once the writer exists.
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+dds::DataReaderQos reader_qos(QosClass qos_class) {
+  const ClassQos c = class_qos(qos_class);
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = c.reliability;
+  qos.durability().kind = c.durability;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = c.depth;
+  qos.data_sharing().off();
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return qos;
+}
+
+}  // namespace groove::runtime

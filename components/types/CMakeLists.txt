@@ -1,0 +1,1 @@
+groove_add_component(types DEPS Eigen3::Eigen)

@@ -1,0 +1,5 @@
+# groove-exchange: the two-process DDS delivery check.
+exchange:
+  messages: 10000            # hal/state samples, each answered by one wbc/command
+  reply_timeout_s: 5.0       # s, longest wait for one answer before the run fails
+  discovery_timeout_s: 15.0  # s, longest wait for the peer process to be discovered

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# `make demo`: the main job of groove as it stands. Until the V-groove scenario exists (Step 9),
+# this runs the two-process DDS exchange of the per-tick chain — a hal/state publisher in
+# lockstep with a wbc/command answerer, 10,000 ticks each way — over shared memory and over UDP
+# loopback, and says what it showed. Output goes to BUILD_DIR/demo/.
+set -euo pipefail
+build_dir=${1:-build}
+root=$(cd "$(dirname "$0")/.." && pwd)
+out="$root/$build_dir/demo"
+mkdir -p "$out"
+
+for profile in groove_shm groove_udp_loopback; do
+  mkdir -p "$out/$profile"
+  (cd "$out/$profile" && "$root/tests/multiprocess/exchange/run_exchange.sh" \
+      "$root/$build_dir/bin/groove-exchange" "$root/deploy/config/exchange.yaml" "$profile" 42) > "$out/$profile/run.log" 2>&1 \
+    || { cat "$out/$profile/run.log"; echo "demo: the exchange over $profile FAILED"; exit 1; }
+  summary=$(grep -o 'exchange ok: 10000 hal/state sent.*' "$out/$profile/state.log")
+  echo "demo: $profile: $summary"
+done
+echo "demo: two separate processes exchanged 10,000 lockstep ticks each way over each transport,"
+echo "      every sample once, in order and bit-exact; logs in $out/"

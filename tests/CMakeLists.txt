@@ -1,0 +1,8 @@
+# tests/support/             shared test utilities (allocation counter)
+# tests/unit/<component>/    unit tests, one folder per component (label `unit`)
+# tests/multiprocess/<name>/ several executables over DDS, lockstep (label `multiprocess`)
+# tests/bench/<component>/   Google Benchmark programs (`make bench`)
+add_subdirectory(support)
+groove_add_subdirectories(unit)
+groove_add_subdirectories(multiprocess)
+groove_add_subdirectories(bench)

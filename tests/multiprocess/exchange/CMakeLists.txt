@@ -1,0 +1,13 @@
+# Two groove-exchange processes, 10,000 ticks each way, once per transport. Each multi-process
+# test has a DDS domain of its own so tests run in parallel without seeing each other.
+function(groove_exchange_test transport domain)
+  set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/exchange_${transport})
+  file(MAKE_DIRECTORY ${work_dir})
+  add_test(NAME exchange_${transport}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_exchange.sh $<TARGET_FILE:groove-exchange>
+            ${GROOVE_SOURCE_ROOT}/deploy/config/exchange.yaml groove_${transport} ${domain}
+    WORKING_DIRECTORY ${work_dir})
+  set_tests_properties(exchange_${transport} PROPERTIES LABELS multiprocess TIMEOUT 180)
+endfunction()
+groove_exchange_test(shm 11)
+groove_exchange_test(udp_loopback 12)

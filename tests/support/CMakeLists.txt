@@ -1,0 +1,4 @@
+add_library(groove_test_support STATIC src/allocation_counter.cpp)
+target_include_directories(groove_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+groove_set_warnings(groove_test_support)
+add_library(groove::test_support ALIAS groove_test_support)

@@ -1,0 +1,3 @@
+groove_add_unit_test(runtime_test
+  SOURCES parameters_test.cpp conversions_test.cpp tick_sync_test.cpp pubsub_test.cpp command_line_test.cpp
+  DEPS groove::runtime groove::test_support)
