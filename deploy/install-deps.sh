@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  cmake g++ make ccache pkg-config
+  cmake g++ make ccache pkg-config iproute2
   # middleware: Fast DDS, its IDL generator (Java) and CLI tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # algorithms
