@@ -13,6 +13,8 @@ packages=(
   libeigen3-dev liburdfdom-dev libsundials-dev libyaml-cpp-dev
   # tests and benchmarks; MuJoCo is only an independent dynamics oracle in tests
   libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev
+  # Node.js runs the independent MCAP reader (@mcap/core, from the npm registry) in one test
+  nodejs
 )
 
 missing=()
@@ -20,6 +22,9 @@ for package in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
   [ "$status" = "install ok installed" ] || missing+=("$package")
 done
+
+# Debian ships npm apart from nodejs; some nodejs builds bundle it.
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
