@@ -12,6 +12,7 @@
 
 #include "exchange_messages.hpp"
 #include "groove/runtime/command_line.hpp"
+#include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
 #include "groove/runtime/shutdown.hpp"
@@ -58,10 +59,13 @@ bool receive(Reader& reader, Message& sample, std::chrono::nanoseconds timeout) 
   return false;
 }
 
-int run_state_side(runtime::Participant& participant, const ExchangeConfig& config) {
+int run_state_side(runtime::Participant& participant, runtime::HeartbeatPublisher& heartbeat,
+                   const ExchangeConfig& config) {
   runtime::Publisher<msg::HalState> states(participant, runtime::topics::kHalState);
   runtime::Subscriber<msg::WbcCommand> commands(participant, runtime::topics::kWbcCommand);
+  heartbeat.set_state(ProcessState::kReady);
   wait_for_peer(states, commands, config.discovery_timeout);
+  heartbeat.set_state(ProcessState::kRunning);
 
   std::vector<double> round_trip_us;
   round_trip_us.reserve(static_cast<std::size_t>(config.messages));
@@ -83,6 +87,7 @@ int run_state_side(runtime::Participant& participant, const ExchangeConfig& conf
       throw std::runtime_error("wbc/command sequence number " + std::to_string(reply.header().sequence_number()) +
                                " where " + std::to_string(tick) + " was due");
     }
+    heartbeat.set_last_tick(tick);
   }
   std::sort(round_trip_us.begin(), round_trip_us.end());
   const auto percentile = [&](double p) {
@@ -97,10 +102,13 @@ int run_state_side(runtime::Participant& participant, const ExchangeConfig& conf
   return 0;
 }
 
-int run_command_side(runtime::Participant& participant, const ExchangeConfig& config) {
+int run_command_side(runtime::Participant& participant, runtime::HeartbeatPublisher& heartbeat,
+                     const ExchangeConfig& config) {
   runtime::Publisher<msg::WbcCommand> commands(participant, runtime::topics::kWbcCommand);
   runtime::Subscriber<msg::HalState> states(participant, runtime::topics::kHalState);
+  heartbeat.set_state(ProcessState::kReady);
   wait_for_peer(commands, states, config.discovery_timeout);
+  heartbeat.set_state(ProcessState::kRunning);
 
   msg::HalState state;
   for (std::uint64_t tick = 0; tick < static_cast<std::uint64_t>(config.messages); ++tick) {
@@ -121,6 +129,7 @@ int run_command_side(runtime::Participant& participant, const ExchangeConfig& co
     }
     msg::WbcCommand reply = exchange::make_command(tick);
     if (!commands.publish(reply)) throw std::runtime_error("wbc/command tick " + std::to_string(tick) + " not written");
+    heartbeat.set_last_tick(tick);
   }
   GROOVE_LOG_INFO("exchange ok: %lld hal/state received once each, in order, bit-exact; lost %d",
                   static_cast<long long>(config.messages), states.lost_samples());
@@ -143,6 +152,8 @@ int main(int argc, char** argv) {
         const ExchangeConfig config = load_config(parameters);
         GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
         groove::runtime::Participant participant(command_line.dds_options(), "groove-exchange-" + *role);
-        return *role == "state" ? run_state_side(participant, config) : run_command_side(participant, config);
+        groove::runtime::HeartbeatPublisher heartbeat(participant, "groove-exchange-" + *role, 0.0);
+        return *role == "state" ? run_state_side(participant, heartbeat, config)
+                                : run_command_side(participant, heartbeat, config);
       });
 }

@@ -2,7 +2,7 @@
 # synchroniser, parameter files, logging, shutdown, and IDL <-> plain type conversions.
 groove_add_component(runtime
   SOURCES
-    src/log.cpp src/shutdown.cpp src/parameters.cpp src/command_line.cpp
+    src/log.cpp src/shutdown.cpp src/parameters.cpp src/command_line.cpp src/heartbeat.cpp
     src/participant.cpp src/message_registry.cpp src/qos.cpp
     src/hal_conversions.cpp src/control_conversions.cpp src/estimation_conversions.cpp
     src/planning_conversions.cpp src/operator_conversions.cpp src/system_conversions.cpp

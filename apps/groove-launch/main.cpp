@@ -1,0 +1,208 @@
+// groove-launch: starts the processes of a launch file (deploy/launch/*.yaml), waits for each to
+// be ready (its heartbeat on system/heartbeat), prefixes their output, supervises them and stops
+// them all cleanly. A required process that exits fails the launch with its name and exit code;
+// the process marked ends_launch ends it successfully by exiting 0; then the `after` steps run.
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "groove/launch/launch_description.hpp"
+#include "groove/launch/supervisor.hpp"
+#include "groove/runtime/command_line.hpp"
+#include "groove/runtime/conversions.hpp"
+#include "groove/runtime/log.hpp"
+#include "groove/runtime/pubsub.hpp"
+#include "groove/runtime/shutdown.hpp"
+
+namespace {
+
+using namespace groove;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::string default_out_dir() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return std::string(GROOVE_SOURCE_DIR) + "/build/runs/" + stamp;
+}
+
+// Which launched processes have reported READY or RUNNING on system/heartbeat.
+class ReadinessWatch {
+ public:
+  explicit ReadinessWatch(runtime::Participant& participant) : heartbeats_(participant, runtime::topics::kHeartbeat) {}
+
+  void update() {
+    while (heartbeats_.take(sample_)) {
+      const auto state = sample_.state();
+      if (state == msg::PROCESS_STATE_READY || state == msg::PROCESS_STATE_RUNNING) {
+        ready_.insert(sample_.process_name().to_string());
+      }
+    }
+  }
+  bool ready(const std::string& name) const { return ready_.count(name) > 0; }
+
+ private:
+  runtime::Subscriber<msg::Heartbeat> heartbeats_;
+  msg::Heartbeat sample_;
+  std::set<std::string> ready_;
+};
+
+struct Run {
+  const launch::LaunchDescription& description;
+  std::map<std::string, std::vector<std::string>> overrides;
+  std::map<std::string, std::string> variables;
+  std::map<std::string, std::string> environment;
+  std::string self;
+};
+
+std::vector<std::string> arguments_of(const Run& run, const launch::ProcessSpec& spec) {
+  std::vector<std::string> arguments = launch::substitute(spec.arguments, run.variables, spec.name);
+  if (!spec.config_file.empty()) {
+    arguments.push_back("--config");
+    arguments.push_back(spec.config_file);
+  }
+  if (const auto it = run.overrides.find(spec.name); it != run.overrides.end()) {
+    for (const auto& assignment : it->second) {
+      arguments.push_back("--set");
+      arguments.push_back(assignment);
+    }
+  }
+  return arguments;
+}
+
+std::map<std::string, std::string> environment_of(const Run& run, const launch::ProcessSpec& spec) {
+  auto environment = run.environment;
+  environment["GROOVE_PROCESS_NAME"] = spec.name;
+  for (const auto& [key, value] : spec.environment) environment[key] = value;
+  return environment;
+}
+
+// Pumps output and exits until `done` holds; returns the failure text of a required process, if any.
+template <class Done>
+std::optional<std::string> supervise_until(launch::Supervisor& supervisor, const Run& run, Done done,
+                                           ReadinessWatch* readiness, bool& launch_ended) {
+  while (!runtime::shutdown_requested()) {
+    for (const auto& exit : supervisor.poll(50ms)) {
+      const launch::ProcessSpec* spec = nullptr;
+      for (const auto& p : run.description.processes) {
+        if (p.name == exit.name) spec = &p;
+      }
+      if (spec == nullptr) continue;
+      if (spec->ends_launch && !exit.signaled && exit.exit_code == 0) {
+        GROOVE_LOG_INFO("process '%s' finished: the launch ends", exit.name.c_str());
+        launch_ended = true;
+        return std::nullopt;
+      }
+      if (spec->required || spec->ends_launch) return "required process '" + exit.name + "' " + exit.describe();
+      GROOVE_LOG_WARN("optional process '%s' %s", exit.name.c_str(), exit.describe().c_str());
+    }
+    if (readiness != nullptr) readiness->update();
+    if (done()) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+int launch_main(const runtime::CommandLine& command_line) {
+  if (command_line.positionals().size() != 1) throw runtime::UsageError("expected exactly one launch FILE (see --help)");
+  if (command_line.has("config")) throw runtime::UsageError("--config is per process: set it in the launch file");
+  const auto description = launch::load_launch_file(command_line.positionals()[0]);
+  const auto host = command_line.value("host");
+  if (host) {
+    const auto hosts = description.hosts();
+    if (std::find(hosts.begin(), hosts.end(), *host) == hosts.end()) {
+      throw runtime::UsageError("--host " + *host + ": the launch file has no process on that host");
+    }
+  }
+  Run run{description, launch::resolve_overrides(description, command_line.values("set")), {}, {}, ""};
+  const std::string out = fs::absolute(command_line.value("out").value_or(default_out_dir())).string();
+  fs::create_directories(out);
+  run.self = fs::canonical("/proc/self/exe").string();
+  run.variables = {{"out", out}, {"launch_dir", description.directory}, {"source_dir", GROOVE_SOURCE_DIR},
+                   {"host", host.value_or("")}};
+
+  runtime::DdsOptions dds = command_line.dds_options();
+  if (!description.dds_profile.empty() && !command_line.has("dds-profile")) dds.profile = description.dds_profile;
+  if (!description.dds_profiles_file.empty() && !command_line.has("dds-profiles-file")) {
+    dds.profiles_file = description.dds_profiles_file;
+  }
+  run.environment = {{"GROOVE_DDS_PROFILE", dds.profile},
+                     {"GROOVE_DDS_PROFILES_FILE", dds.profiles_file},
+                     {"GROOVE_DOMAIN_ID", std::to_string(dds.domain_id)},
+                     {"GROOVE_RUN_DIR", out}};
+  GROOVE_LOG_INFO("launch '%s'%s%s: output in %s", description.name.c_str(), host ? " host " : "",
+                  host ? host->c_str() : "", out.c_str());
+
+  runtime::Participant participant(dds, "groove-launch");
+  ReadinessWatch readiness(participant);
+  launch::Supervisor supervisor(out);
+  const auto grace = std::chrono::milliseconds(static_cast<long long>(description.stop_grace_s * 1000));
+  bool launch_ended = false;
+  std::optional<std::string> failure;
+
+  for (const auto& spec : description.processes) {
+    if (host && spec.host != *host) continue;
+    const std::string executable = launch::find_executable(spec.executable, run.self);
+    supervisor.start(spec.name, executable, arguments_of(run, spec), environment_of(run, spec));
+    GROOVE_LOG_INFO("started '%s' (pid %d): %s", spec.name.c_str(), supervisor.pid(spec.name), executable.c_str());
+    if (spec.ready == launch::ReadyCondition::kStarted) continue;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.ready_timeout_s);
+    bool timed_out = false;
+    failure = supervise_until(
+        supervisor, run,
+        [&] {
+          timed_out = std::chrono::steady_clock::now() >= deadline;
+          return readiness.ready(spec.name) || timed_out;
+        },
+        &readiness, launch_ended);
+    if (failure || launch_ended || runtime::shutdown_requested()) break;
+    if (!readiness.ready(spec.name)) {
+      failure = "process '" + spec.name + "' sent no ready heartbeat within " + std::to_string(spec.ready_timeout_s) + " s";
+      break;
+    }
+    GROOVE_LOG_INFO("'%s' is ready", spec.name.c_str());
+  }
+  if (!failure && !launch_ended && !runtime::shutdown_requested()) {
+    GROOVE_LOG_INFO("all processes running");
+    failure = supervise_until(supervisor, run, [] { return false; }, nullptr, launch_ended);
+  }
+  const bool interrupted = runtime::shutdown_requested() && !failure && !launch_ended;
+  if (failure) GROOVE_LOG_ERROR("%s: stopping the launch", failure->c_str());
+  if (interrupted) GROOVE_LOG_INFO("stop requested: stopping every process");
+  supervisor.stop_all(grace);
+  if (failure) return 1;
+
+  if (launch_ended) {
+    for (const auto& spec : description.after) {
+      if (host && spec.host != *host) continue;
+      supervisor.start(spec.name, launch::find_executable(spec.executable, run.self), arguments_of(run, spec),
+                       environment_of(run, spec));
+      std::optional<launch::ProcessExit> exit;
+      while (!exit && !runtime::shutdown_requested()) {
+        for (const auto& e : supervisor.poll(50ms)) exit = e;
+      }
+      if (!exit || exit->signaled || exit->exit_code != 0) {
+        GROOVE_LOG_ERROR("after-step '%s' %s", spec.name.c_str(), exit ? exit->describe().c_str() : "interrupted");
+        supervisor.stop_all(grace);
+        return 1;
+      }
+    }
+  }
+  GROOVE_LOG_INFO("launch '%s' done; logs in %s", description.name.c_str(), out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return groove::runtime::run_main(
+      "groove-launch", argc, argv, "groove-launch FILE [--set key=value ...] [--host NAME] [--out DIR]",
+      {{"host", groove::runtime::OptionKind::kValue, "start only the processes of this host group"},
+       {"out", groove::runtime::OptionKind::kValue, "folder for logs and recordings (default build/runs/<time>)"}},
+      launch_main);
+}

@@ -1,0 +1,259 @@
+#include "groove/launch/launch_description.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "groove/runtime/parameters.hpp"
+
+namespace groove::launch {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw LaunchError(source_ + ": key '" + key + "': " + problem);
+  }
+
+  static std::string text(const YAML::Node& node) {
+    if (node.IsScalar()) return node.Scalar();
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    return out.c_str();
+  }
+
+  std::string string(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(key, "value '" + text(node) + "' is not a non-empty string");
+    return node.Scalar();
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    const std::string value = node.IsScalar() ? node.Scalar() : text(node);
+    if (value == "true") return true;
+    if (value == "false") return false;
+    fail(key, "value '" + value + "' is not a boolean (true or false)");
+  }
+
+  double positive(const YAML::Node& node, const std::string& key) const {
+    const std::string value = node.IsScalar() ? node.Scalar() : text(node);
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !(number > 0.0) || number > 1e6) {
+      fail(key, "value '" + value + "' is not a positive number of seconds");
+    }
+    return number;
+  }
+
+  std::vector<std::string> strings(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence()) fail(key, "value '" + text(node) + "' is not a list");
+    std::vector<std::string> values;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      if (!node[i].IsScalar()) fail(key + "[" + std::to_string(i) + "]", "value '" + text(node[i]) + "' is not a string");
+      values.push_back(node[i].Scalar());
+    }
+    return values;
+  }
+
+  void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) fail(key, "value '" + text(node) + "' is not a map");
+    for (const auto& entry : node) {
+      const std::string name = entry.first.as<std::string>();
+      if (allowed.count(name) == 0) fail(key.empty() ? name : key + "." + name, "unknown key");
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+std::string resolve_path(const std::string& directory, const std::string& path) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::path(directory) / p).lexically_normal().string();
+}
+
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const std::string& key,
+                          const std::string& directory) {
+  reader.only_keys(node, key, {"name", "executable", "arguments", "config", "host", "required", "ready",
+                               "ready_timeout_s", "ends_launch", "environment"});
+  ProcessSpec spec;
+  if (!node["name"]) reader.fail(key + ".name", "missing (required)");
+  spec.name = reader.string(node["name"], key + ".name");
+  if (!valid_name(spec.name)) reader.fail(key + ".name", "value '" + spec.name + "' is not a name of [a-z0-9_-]");
+  const std::string at = key + "(" + spec.name + ")";
+  if (!node["executable"]) reader.fail(at + ".executable", "missing (required)");
+  spec.executable = reader.string(node["executable"], at + ".executable");
+  if (node["arguments"]) spec.arguments = reader.strings(node["arguments"], at + ".arguments");
+  if (node["config"]) {
+    spec.config_file = resolve_path(directory, reader.string(node["config"], at + ".config"));
+    if (!fs::exists(spec.config_file)) reader.fail(at + ".config", "file '" + spec.config_file + "' does not exist");
+  }
+  if (node["host"]) {
+    spec.host = reader.string(node["host"], at + ".host");
+    if (!valid_name(spec.host)) reader.fail(at + ".host", "value '" + spec.host + "' is not a name of [a-z0-9_-]");
+  }
+  if (node["required"]) spec.required = reader.boolean(node["required"], at + ".required");
+  if (node["ready"]) {
+    const std::string ready = reader.string(node["ready"], at + ".ready");
+    if (ready == "heartbeat") {
+      spec.ready = ReadyCondition::kHeartbeat;
+    } else if (ready == "started") {
+      spec.ready = ReadyCondition::kStarted;
+    } else {
+      reader.fail(at + ".ready", "value '" + ready + "' is not one of: heartbeat, started");
+    }
+  }
+  if (node["ready_timeout_s"]) spec.ready_timeout_s = reader.positive(node["ready_timeout_s"], at + ".ready_timeout_s");
+  if (node["ends_launch"]) spec.ends_launch = reader.boolean(node["ends_launch"], at + ".ends_launch");
+  if (node["environment"]) {
+    const YAML::Node environment = node["environment"];
+    if (!environment.IsMap()) reader.fail(at + ".environment", "value '" + Reader::text(environment) + "' is not a map");
+    for (const auto& entry : environment) {
+      const std::string name = entry.first.as<std::string>();
+      spec.environment[name] = reader.string(entry.second, at + ".environment." + name);
+    }
+  }
+  return spec;
+}
+
+std::vector<ProcessSpec> parse_processes(const Reader& reader, const YAML::Node& node, const std::string& key,
+                                         const std::string& directory) {
+  if (!node.IsSequence() || node.size() == 0) reader.fail(key, "value '" + Reader::text(node) + "' is not a non-empty list");
+  std::vector<ProcessSpec> processes;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    processes.push_back(parse_process(reader, node[i], key + "[" + std::to_string(i) + "]", directory));
+  }
+  return processes;
+}
+
+}  // namespace
+
+std::vector<std::string> LaunchDescription::hosts() const {
+  std::vector<std::string> names;
+  for (const auto& process : processes) {
+    if (!process.host.empty() && std::find(names.begin(), names.end(), process.host) == names.end()) {
+      names.push_back(process.host);
+    }
+  }
+  return names;
+}
+
+LaunchDescription load_launch_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw LaunchError(path + ": cannot open launch file");
+  std::stringstream text;
+  text << file.rdbuf();
+  const fs::path absolute = fs::absolute(path);
+  return parse_launch_text(text.str(), path, absolute.parent_path().string());
+}
+
+LaunchDescription parse_launch_text(const std::string& yaml_text, const std::string& source,
+                                    const std::string& directory) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& error) {
+    throw LaunchError(source + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
+                      ": YAML syntax error: " + error.msg);
+  }
+  const Reader reader(source);
+  reader.only_keys(root, "", {"launch", "processes", "after"});
+  LaunchDescription description;
+  description.source = source;
+  description.directory = directory;
+
+  const YAML::Node launch = root["launch"];
+  if (!launch) reader.fail("launch", "missing (required)");
+  reader.only_keys(launch, "launch", {"name", "dds_profile", "dds_profiles_file", "stop_grace_s"});
+  if (!launch["name"]) reader.fail("launch.name", "missing (required)");
+  description.name = reader.string(launch["name"], "launch.name");
+  if (launch["dds_profile"]) description.dds_profile = reader.string(launch["dds_profile"], "launch.dds_profile");
+  if (launch["dds_profiles_file"]) {
+    description.dds_profiles_file = resolve_path(directory, reader.string(launch["dds_profiles_file"], "launch.dds_profiles_file"));
+    if (!fs::exists(description.dds_profiles_file)) {
+      reader.fail("launch.dds_profiles_file", "file '" + description.dds_profiles_file + "' does not exist");
+    }
+  }
+  if (launch["stop_grace_s"]) description.stop_grace_s = reader.positive(launch["stop_grace_s"], "launch.stop_grace_s");
+
+  if (!root["processes"]) reader.fail("processes", "missing (required)");
+  description.processes = parse_processes(reader, root["processes"], "processes", directory);
+  if (root["after"]) description.after = parse_processes(reader, root["after"], "after", directory);
+
+  std::set<std::string> names;
+  for (const auto* list : {&description.processes, &description.after}) {
+    for (const auto& process : *list) {
+      if (!names.insert(process.name).second) reader.fail("processes", "process name '" + process.name + "' used twice");
+    }
+  }
+  return description;
+}
+
+std::map<std::string, std::vector<std::string>> resolve_overrides(const LaunchDescription& description,
+                                                                  const std::vector<std::string>& assignments) {
+  std::map<std::string, std::vector<std::string>> per_process;
+  std::vector<std::pair<std::string, runtime::Parameters>> configs;
+  for (const auto* list : {&description.processes, &description.after}) {
+    for (const auto& process : *list) {
+      if (!process.config_file.empty()) configs.emplace_back(process.name, runtime::Parameters::load(process.config_file));
+    }
+  }
+  for (const auto& assignment : assignments) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) throw LaunchError("--set '" + assignment + "': expected key=value");
+    const std::string key = assignment.substr(0, equals);
+    bool found = false;
+    for (auto& [name, parameters] : configs) {
+      if (!parameters.has(key)) continue;
+      parameters.apply_override(assignment);  // validates the value's YAML syntax now
+      per_process[name].push_back(assignment);
+      found = true;
+    }
+    if (!found) {
+      throw LaunchError(description.source + ": --set " + assignment + ": no process of this launch has a parameter '" +
+                        key + "'");
+    }
+  }
+  return per_process;
+}
+
+std::vector<std::string> substitute(const std::vector<std::string>& arguments,
+                                    const std::map<std::string, std::string>& variables,
+                                    const std::string& process_name) {
+  std::vector<std::string> result;
+  for (const auto& argument : arguments) {
+    std::string out;
+    std::size_t position = 0;
+    while (position < argument.size()) {
+      const std::size_t start = argument.find("${", position);
+      if (start == std::string::npos) {
+        out += argument.substr(position);
+        break;
+      }
+      const std::size_t end = argument.find('}', start);
+      if (end == std::string::npos) throw LaunchError("process '" + process_name + "': unterminated ${ in '" + argument + "'");
+      const std::string name = argument.substr(start + 2, end - start - 2);
+      const auto it = variables.find(name);
+      if (it == variables.end()) throw LaunchError("process '" + process_name + "': unknown variable ${" + name + "}");
+      out += argument.substr(position, start - position) + it->second;
+      position = end + 1;
+    }
+    result.push_back(out);
+  }
+  return result;
+}
+
+}  // namespace groove::launch
