@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cstring>
+
 #include "conversion_checks.hpp"
 
 namespace groove::runtime {
@@ -61,6 +64,7 @@ void to_msg(const HalStatus& in, msg::HalStatus& out) {
   out.period_mean_s(in.period_mean_s);
   out.period_max_s(in.period_max_s);
   out.overruns(in.overruns);
+  out.last_event(in.last_event.data());
 }
 
 ConversionResult from_msg(const msg::HalStatus& in, HalStatus& out) {
@@ -79,6 +83,9 @@ ConversionResult from_msg(const msg::HalStatus& in, HalStatus& out) {
   status.period_mean_s = in.period_mean_s();
   status.period_max_s = in.period_max_s();
   status.overruns = in.overruns();
+  const std::size_t length = std::min(in.last_event().size(), status.last_event.size() - 1);
+  std::memcpy(status.last_event.data(), in.last_event().c_str(), length);
+  status.last_event[length] = '\0';
   out = status;
   return {};
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -236,6 +237,15 @@ std::vector<double> Parameters::get_doubles(std::string_view key, std::size_t si
   }
   mark_used(key, node);
   return values;
+}
+
+std::string Parameters::get_existing_path(std::string_view key) const {
+  const std::string value = get_string(key);
+  std::filesystem::path path(value);
+  if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+  path = path.lexically_normal();
+  if (!std::filesystem::exists(path)) fail(key, "file '" + path.string() + "' does not exist");
+  return path.string();
 }
 
 void Parameters::require_all_used() const {

@@ -56,6 +56,8 @@ class Parameters {
   std::string get_choice(std::string_view key, const std::vector<std::string>& allowed) const;
   Eigen::Vector3d get_vector3(std::string_view key, Range range = {}) const;
   std::vector<double> get_doubles(std::string_view key, std::size_t size, Range range = {}) const;
+  // A path; a relative one is taken relative to the parameter file's folder. The file must exist.
+  std::string get_existing_path(std::string_view key) const;
 
   // Throws ParameterError naming the first key that is in the file but was never read.
   void require_all_used() const;

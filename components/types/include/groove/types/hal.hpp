@@ -3,6 +3,7 @@
 // what it is asked to apply. No middleware types here; components/runtime converts these to and
 // from the `hal/state`, `hal/status` and `wbc/command` messages.
 
+#include <array>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -57,6 +58,7 @@ struct HalStatus {
   double period_mean_s = 0.0;
   double period_max_s = 0.0;
   std::uint32_t overruns = 0;             // real-time ticks that missed their deadline
+  std::array<char, 96> last_event{};      // NUL-terminated cause of the last mode change or rejection
 };
 
 }  // namespace groove

@@ -101,6 +101,20 @@ struct GroundTruth {
   FootPositions v_slip_W{};
 };
 
+// The base state a component uses when started with `--state-source ground-truth` (simulation
+// only): what the simulator knows, marked converged.
+inline BaseState base_state_from_ground_truth(const GroundTruth& truth) {
+  BaseState state;
+  state.tick = truth.tick;
+  state.status = EstimatorStatus::kOk;
+  state.p_WB = truth.p_WB;
+  state.q_WB = truth.q_WB;
+  state.v_WB = truth.v_WB;
+  state.w_WB_B = truth.w_WB_B;
+  for (std::size_t i = 0; i < kNumLegs; ++i) state.contact_probability[i] = truth.foot_contact[i] ? 1.0 : 0.0;
+  return state;
+}
+
 // `sim/disturbance`
 struct Disturbance {
   std::array<char, 64> body{};                             // NUL-terminated link name

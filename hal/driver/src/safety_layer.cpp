@@ -1,0 +1,247 @@
+#include "groove/driver/safety_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace groove::driver {
+
+namespace {
+
+[[noreturn]] void reject_field(std::string_view field, int joint, double value,
+                               std::string_view requirement) {
+  std::ostringstream msg;
+  msg << "SafetyConfig." << field;
+  if (joint >= 0) msg << "[" << joint << "]";
+  msg << " = " << value << ": " << requirement;
+  throw std::invalid_argument(msg.str());
+}
+
+void require_positive(std::string_view field, const JointVector& v) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!(v[j] > 0.0) || !std::isfinite(v[j])) reject_field(field, j, v[j], "must be finite and > 0");
+  }
+}
+
+void require_non_negative(std::string_view field, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    reject_field(field, -1, value, "must be finite and >= 0");
+  }
+}
+
+bool all_finite(const JointVector& v) { return v.allFinite(); }
+
+}  // namespace
+
+void SafetyConfig::validate() const {
+  require_positive("tau_max_Nm", tau_max_Nm);
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!std::isfinite(q_min_rad[j])) reject_field("q_min_rad", j, q_min_rad[j], "must be finite");
+    if (!std::isfinite(q_max_rad[j]) || !(q_max_rad[j] > q_min_rad[j])) {
+      reject_field("q_max_rad", j, q_max_rad[j], "must be finite and > q_min_rad");
+    }
+  }
+  require_positive("qd_max_rad_s", qd_max_rad_s);
+  require_non_negative("soft_limit_margin_rad", soft_limit_margin_rad);
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!(2.0 * soft_limit_margin_rad < q_max_rad[j] - q_min_rad[j])) {
+      reject_field("soft_limit_margin_rad", j, soft_limit_margin_rad,
+                   "must be less than half of the joint's range q_max_rad - q_min_rad");
+    }
+  }
+  require_non_negative("soft_limit_stiffness_Nm_rad", soft_limit_stiffness_Nm_rad);
+  require_non_negative("soft_limit_damping_Nm_s_rad", soft_limit_damping_Nm_s_rad);
+  require_non_negative("kp_max_Nm_rad", kp_max_Nm_rad);
+  require_non_negative("kd_max_Nm_s_rad", kd_max_Nm_s_rad);
+  if (!(damping_Nm_s_rad > 0.0) || !std::isfinite(damping_Nm_s_rad)) {
+    reject_field("damping_Nm_s_rad", -1, damping_Nm_s_rad, "must be finite and > 0");
+  }
+  if (watchdog_ticks < 1) reject_field("watchdog_ticks", -1, watchdog_ticks, "must be >= 1");
+}
+
+std::uint32_t watchdog_ticks_for(double timeout_s, double period_s) {
+  if (!(timeout_s > 0.0) || !std::isfinite(timeout_s)) {
+    throw std::invalid_argument("watchdog timeout " + std::to_string(timeout_s) +
+                                " s: must be finite and > 0");
+  }
+  if (!(period_s > 0.0) || !std::isfinite(period_s)) {
+    throw std::invalid_argument("HAL period " + std::to_string(period_s) +
+                                " s: must be finite and > 0");
+  }
+  const double ticks = std::round(timeout_s / period_s);
+  if (ticks < 1.0 || ticks > static_cast<double>(std::numeric_limits<std::uint32_t>::max())) {
+    throw std::invalid_argument("watchdog timeout " + std::to_string(timeout_s) + " s at period " +
+                                std::to_string(period_s) + " s: must be between 1 and 2^32-1 ticks");
+  }
+  return static_cast<std::uint32_t>(ticks);
+}
+
+std::string_view to_string(RejectReason reason) {
+  switch (reason) {
+    case RejectReason::kNone: return "none";
+    case RejectReason::kNonFinite: return "non-finite value";
+    case RejectReason::kFutureTick: return "tick in the future";
+    case RejectReason::kOutOfOrder: return "older than the last accepted command";
+    case RejectReason::kTooOld: return "older than the watchdog limit";
+    case RejectReason::kGainOutOfRange: return "gain out of range";
+    case RejectReason::kTargetOutOfRange: return "target out of range";
+  }
+  return "unknown";
+}
+
+SafetyLayer::SafetyLayer(const SafetyConfig& config) : config_(config) {
+  config_.validate();
+  soft_lower_rad_ = config_.q_min_rad.array() + config_.soft_limit_margin_rad;
+  soft_upper_rad_ = config_.q_max_rad.array() - config_.soft_limit_margin_rad;
+  out_.status.mode = mode_;
+}
+
+const SafetyOutput& SafetyLayer::step(const HalState& state, const SafetyInputs& inputs) noexcept {
+  const std::uint64_t tick = state.tick;
+  for (const ModeRequest request : inputs.mode_requests) apply_request(request, tick);
+
+  const bool state_finite = all_finite(state.q_rad) && all_finite(state.qd_rad_s);
+  const bool tick_went_back = has_state_tick_ && tick < last_state_tick_;
+  if (inputs.driver_fault || !state_finite || tick_went_back) enter_fault();
+  if (!tick_went_back) last_state_tick_ = tick;
+  has_state_tick_ = true;
+
+  if (inputs.command != nullptr) {
+    const RejectReason reason = validate(*inputs.command, tick);
+    if (reason == RejectReason::kNone) {
+      command_ = *inputs.command;
+      has_command_ = true;
+    } else {
+      ++out_.status.rejected_commands;
+      out_.last_rejection = reason;
+    }
+  }
+
+  if (mode_ == HalMode::kActive && watchdog_expired(tick)) {
+    mode_ = HalMode::kDamping;
+    ++out_.status.watchdog_trips;
+  }
+
+  JointVector& tau = out_.torque.tau_Nm;
+  out_.command_applied = false;
+  switch (mode_) {
+    case HalMode::kActive:
+      if (has_command_ && tick - command_.tick <= config_.watchdog_ticks) {
+        tau = command_.tau_ff_Nm.array() +
+              command_.kp_Nm_rad.array() * (command_.q_des_rad - state.q_rad).array() +
+              command_.kd_Nm_s_rad.array() * (command_.qd_des_rad_s - state.qd_rad_s).array();
+        out_.command_applied = true;
+      } else {
+        tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      }
+      add_soft_limits(state, tau);
+      break;
+    case HalMode::kIdle:
+    case HalMode::kDamping:
+      tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      add_soft_limits(state, tau);
+      break;
+    case HalMode::kEStop:
+      tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      out_.in_soft_band.reset();
+      was_in_soft_band_.reset();
+      break;
+    case HalMode::kFault:
+      tau.setZero();
+      out_.in_soft_band.reset();
+      was_in_soft_band_.reset();
+      break;
+  }
+
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double limit = config_.tau_max_Nm[j];
+    const double clamped = std::clamp(tau[j], -limit, limit);
+    out_.clamped[static_cast<std::size_t>(j)] = clamped != tau[j];
+    tau[j] = clamped;
+  }
+  if (out_.command_applied && out_.clamped.any()) ++out_.status.clamped_commands;
+
+  out_.torque.tick = tick;
+  out_.status.tick = tick;
+  out_.status.mode = mode_;
+  return out_;
+}
+
+void SafetyLayer::apply_request(ModeRequest request, std::uint64_t tick) noexcept {
+  switch (request) {
+    case ModeRequest::kActivate:
+      if (mode_ == HalMode::kIdle || mode_ == HalMode::kDamping) {
+        mode_ = HalMode::kActive;
+        activation_tick_ = tick;
+      }
+      break;
+    case ModeRequest::kDamping:
+      if (mode_ == HalMode::kIdle || mode_ == HalMode::kActive) mode_ = HalMode::kDamping;
+      break;
+    case ModeRequest::kEStop:
+      if (mode_ != HalMode::kFault) mode_ = HalMode::kEStop;
+      break;
+    case ModeRequest::kReset:
+      mode_ = HalMode::kIdle;
+      break;
+  }
+}
+
+void SafetyLayer::enter_fault() noexcept { mode_ = HalMode::kFault; }
+
+RejectReason SafetyLayer::validate(const JointCommand& command, std::uint64_t tick) const noexcept {
+  if (!all_finite(command.tau_ff_Nm) || !all_finite(command.q_des_rad) ||
+      !all_finite(command.qd_des_rad_s) || !all_finite(command.kp_Nm_rad) ||
+      !all_finite(command.kd_Nm_s_rad)) {
+    return RejectReason::kNonFinite;
+  }
+  if (command.tick > tick) return RejectReason::kFutureTick;
+  if (has_command_ && command.tick < command_.tick) return RejectReason::kOutOfOrder;
+  if (tick - command.tick > config_.watchdog_ticks) return RejectReason::kTooOld;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double kp = command.kp_Nm_rad[j];
+    const double kd = command.kd_Nm_s_rad[j];
+    if (kp < 0.0 || kp > config_.kp_max_Nm_rad || kd < 0.0 || kd > config_.kd_max_Nm_s_rad) {
+      return RejectReason::kGainOutOfRange;
+    }
+    if (kp > 0.0 && (command.q_des_rad[j] < config_.q_min_rad[j] ||
+                     command.q_des_rad[j] > config_.q_max_rad[j])) {
+      return RejectReason::kTargetOutOfRange;
+    }
+    if (kd > 0.0 && std::abs(command.qd_des_rad_s[j]) > config_.qd_max_rad_s[j]) {
+      return RejectReason::kTargetOutOfRange;
+    }
+  }
+  return RejectReason::kNone;
+}
+
+bool SafetyLayer::watchdog_expired(std::uint64_t tick) const noexcept {
+  const std::uint64_t ref =
+      has_command_ ? std::max(activation_tick_, command_.tick) : activation_tick_;
+  return tick - ref > config_.watchdog_ticks;
+}
+
+void SafetyLayer::add_soft_limits(const HalState& state, JointVector& tau_Nm) noexcept {
+  const double k = config_.soft_limit_stiffness_Nm_rad;
+  const double d = config_.soft_limit_damping_Nm_s_rad;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double q = state.q_rad[j];
+    const double qd = state.qd_rad_s[j];
+    bool inside = false;
+    if (q > soft_upper_rad_[j]) {
+      tau_Nm[j] += -k * (q - soft_upper_rad_[j]) - d * std::max(qd, 0.0);
+      inside = true;
+    } else if (q < soft_lower_rad_[j]) {
+      tau_Nm[j] += -k * (q - soft_lower_rad_[j]) - d * std::min(qd, 0.0);
+      inside = true;
+    }
+    const auto bit = static_cast<std::size_t>(j);
+    if (inside && !was_in_soft_band_[bit]) ++out_.status.soft_limit_events;
+    was_in_soft_band_[bit] = inside;
+    out_.in_soft_band[bit] = inside;
+  }
+}
+
+}  // namespace groove::driver

@@ -1,0 +1,48 @@
+#pragma once
+// Terrain files. Schema (lengths in m, angles in degrees, μ dimensionless; see hal/sim/README.md
+// for examples):
+//
+//   surfaces:                        # required, a non-empty list; the terrain is their union
+//     - type: flat                   # horizontal ground
+//       name: ground                 # optional, unique; default "<type>_<index>"
+//       height: 0.0                  # optional, default 0
+//       mu: 0.8                      # required, >= 0
+//       bounds: {x: [min, max], y: [min, max], z: [min, max]}   # optional, any subset of axes
+//     - type: incline                # plane rising at angle_deg towards uphill_azimuth_deg
+//       angle_deg: 30                # required, [0, 90)
+//       uphill_azimuth_deg: 0        # optional, default 0 (rises towards +x), from +x towards +y
+//       point: [0, 0, 0]             # optional point on the plane, default the origin
+//       mu: 0.7
+//       bounds: ...                  # optional
+//     - type: plane                  # any plane
+//       point: [0, 0, 0]             # required
+//       normal: [0, 0, 1]            # required, out of the solid; normalised on load
+//       mu: 0.5
+//       bounds: ...                  # optional
+//     - type: vgroove                # V-groove along +x (see VGrooveSpec)
+//       length: 2.5                  # required, > 0
+//       start_x: 0.0                 # optional, default 0
+//       centre_y: 0.0                # optional, default 0
+//       bottom_height: 0.0           # optional, default 0
+//       bottom_width: 0.3            # required, >= 0 (0: sharp V, no bottom surface)
+//       bottom_mu: 0.7               # required if bottom_width > 0
+//       wall_height: 0.6             # required, > 0, vertical, above the bottom
+//       left_wall:  {angle_deg: 50, mu: 0.7}   # required; the wall on the +y side, (0, 90)
+//       right_wall: {angle_deg: 50, mu: 0.7}   # required
+//
+// Unknown keys are errors (they are usually typos). Every error is a std::runtime_error whose
+// message names the file, the line, the key path (e.g. "surfaces[2].left_wall.angle_deg") and the
+// offending value.
+
+#include <string>
+#include <string_view>
+
+#include "groove/sim/terrain.hpp"
+
+namespace groove::sim {
+
+Terrain load_terrain_file(const std::string& path);
+// Same, from text; `source_name` stands for the file name in error messages.
+Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name);
+
+}  // namespace groove::sim

@@ -1,0 +1,3 @@
+groove_add_unit_test(driver_test
+  SOURCES robot_driver_test.cpp safety_layer_test.cpp
+  DEPS groove::driver groove::test_support)

@@ -1,0 +1,617 @@
+// SafetyLayer: every mode transition, command validation, torque resolution and clamping, the
+// watchdog to the tick, soft limits, and the allocation-free tick.
+#include "groove/driver/safety_layer.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "groove/driver/mock_driver.hpp"
+#include "groove/testing/allocation_counter.hpp"
+
+namespace groove::driver {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kWatchdogTicks = 5;
+constexpr double kDamping = 8.0;
+constexpr double kMargin = 0.05;
+constexpr double kSoftK = 400.0;
+constexpr double kSoftD = 4.0;
+
+// HyQ's URDF limits (shared/reference/hyq/FACTS.md §3.2) with test gains.
+SafetyConfig hyq_config() {
+  SafetyConfig c;
+  c.tau_max_Nm.setConstant(150.0);
+  c.qd_max_rad_s.setConstant(12.0);
+  for (Leg leg : kLegs) {
+    const bool front = is_front(leg);
+    const int haa = joint_index(leg, LegJoint::HAA);
+    const int hfe = joint_index(leg, LegJoint::HFE);
+    const int kfe = joint_index(leg, LegJoint::KFE);
+    c.q_min_rad[haa] = -1.2217304764;
+    c.q_max_rad[haa] = 0.436332312999;
+    c.q_min_rad[hfe] = front ? -0.872664625997 : -1.2217304764;
+    c.q_max_rad[hfe] = front ? 1.2217304764 : 0.872664625997;
+    c.q_min_rad[kfe] = front ? -2.44346095279 : 0.349065850399;
+    c.q_max_rad[kfe] = front ? -0.349065850399 : 2.44346095279;
+  }
+  c.soft_limit_margin_rad = kMargin;
+  c.soft_limit_stiffness_Nm_rad = kSoftK;
+  c.soft_limit_damping_Nm_s_rad = kSoftD;
+  c.kp_max_Nm_rad = 1000.0;
+  c.kd_max_Nm_s_rad = 40.0;
+  c.damping_Nm_s_rad = kDamping;
+  c.watchdog_ticks = kWatchdogTicks;
+  return c;
+}
+
+// HyQ's standing pose (FACTS §5.1), well inside every soft band, with a non-zero velocity.
+HalState standing(std::uint64_t tick) {
+  HalState s;
+  s.tick = tick;
+  for (Leg leg : kLegs) {
+    const double sign = is_front(leg) ? 1.0 : -1.0;
+    s.q_rad[joint_index(leg, LegJoint::HAA)] = -0.2;
+    s.q_rad[joint_index(leg, LegJoint::HFE)] = 0.75 * sign;
+    s.q_rad[joint_index(leg, LegJoint::KFE)] = -1.5 * sign;
+  }
+  for (int j = 0; j < kNumJoints; ++j) s.qd_rad_s[j] = 0.1 * (j - 5);
+  return s;
+}
+
+// A PD command around the standing pose answering `tick`.
+JointCommand pd_command(std::uint64_t tick) {
+  JointCommand c;
+  c.tick = tick;
+  const HalState ref = standing(tick);
+  for (int j = 0; j < kNumJoints; ++j) {
+    c.tau_ff_Nm[j] = 2.0 * j - 10.0;
+    c.q_des_rad[j] = ref.q_rad[j] + 0.01 * (j % 3 - 1);
+    c.qd_des_rad_s[j] = 0.05 * j;
+    c.kp_Nm_rad[j] = 300.0 + j;
+    c.kd_Nm_s_rad[j] = 5.0 + 0.1 * j;
+  }
+  return c;
+}
+
+// Joint by joint, independently of the Eigen expression in the implementation.
+JointVector expected_pd_torque(const JointCommand& c, const HalState& s) {
+  JointVector tau;
+  for (int j = 0; j < kNumJoints; ++j) {
+    tau[j] = c.tau_ff_Nm[j] + c.kp_Nm_rad[j] * (c.q_des_rad[j] - s.q_rad[j]) +
+             c.kd_Nm_s_rad[j] * (c.qd_des_rad_s[j] - s.qd_rad_s[j]);
+  }
+  return tau;
+}
+
+JointVector damping_torque(const HalState& s) { return -kDamping * s.qd_rad_s; }
+
+// Drives the layer tick by tick like the bridge does.
+class SafetyLayerTest : public ::testing::Test {
+ protected:
+  const SafetyOutput& tick(std::uint64_t k, const JointCommand* cmd = nullptr,
+                           std::initializer_list<ModeRequest> requests = {},
+                           bool driver_fault = false) {
+    state_ = standing(k);
+    requests_.assign(requests.begin(), requests.end());
+    return layer_.step(state_, SafetyInputs{.command = cmd,
+                                            .mode_requests = requests_,
+                                            .driver_fault = driver_fault});
+  }
+  const SafetyOutput& tick_state(const HalState& s, const JointCommand* cmd = nullptr,
+                                 std::initializer_list<ModeRequest> requests = {}) {
+    state_ = s;
+    requests_.assign(requests.begin(), requests.end());
+    return layer_.step(state_, SafetyInputs{.command = cmd, .mode_requests = requests_});
+  }
+  // Activates at tick k with a fresh command for k.
+  void activate_at(std::uint64_t k) {
+    const JointCommand cmd = pd_command(k);
+    ASSERT_EQ(tick(k, &cmd, {ModeRequest::kActivate}).status.mode, HalMode::kActive);
+  }
+
+  SafetyLayer layer_{hyq_config()};
+  HalState state_;
+  std::vector<ModeRequest> requests_ = std::vector<ModeRequest>(8);
+};
+
+void expect_torque(const SafetyOutput& out, const JointVector& expected) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_NEAR(out.torque.tau_Nm[j], expected[j], 1e-12) << "joint " << j;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Configuration
+
+TEST(SafetyConfig, DefaultIsRejectedNamingTheFirstUnsetField) {
+  try {
+    SafetyConfig{}.validate();
+    FAIL() << "a default SafetyConfig must not validate";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tau_max_Nm[0]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SafetyConfig, RejectsEachBadFieldByName) {
+  const auto expect_rejected = [](SafetyConfig c, const std::string& field) {
+    try {
+      c.validate();
+      FAIL() << field << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  EXPECT_NO_THROW(hyq_config().validate());
+  SafetyConfig c = hyq_config();
+  c.tau_max_Nm[7] = -1.0;
+  expect_rejected(c, "tau_max_Nm[7]");
+  c = hyq_config();
+  c.q_max_rad[4] = c.q_min_rad[4];
+  expect_rejected(c, "q_max_rad[4]");
+  c = hyq_config();
+  c.soft_limit_margin_rad = 0.9;  // more than half of HAA's 1.66 rad range
+  expect_rejected(c, "soft_limit_margin_rad[0]");
+  c = hyq_config();
+  c.damping_Nm_s_rad = 0.0;
+  expect_rejected(c, "damping_Nm_s_rad");
+  c = hyq_config();
+  c.kd_max_Nm_s_rad = kInf;
+  expect_rejected(c, "kd_max_Nm_s_rad");
+  c = hyq_config();
+  c.watchdog_ticks = 0;
+  expect_rejected(c, "watchdog_ticks");
+  EXPECT_THROW(SafetyLayer{SafetyConfig{}}, std::invalid_argument);
+}
+
+TEST(SafetyConfig, WatchdogTicksFromSeconds) {
+  EXPECT_EQ(watchdog_ticks_for(0.005, 0.001), 5u);
+  EXPECT_EQ(watchdog_ticks_for(0.0049, 0.001), 5u);
+  EXPECT_EQ(watchdog_ticks_for(0.02, 1.0 / 800.0), 16u);
+  EXPECT_THROW(watchdog_ticks_for(0.0004, 0.001), std::invalid_argument);
+  EXPECT_THROW(watchdog_ticks_for(0.01, 0.0), std::invalid_argument);
+  EXPECT_THROW(watchdog_ticks_for(kNaN, 0.001), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Modes
+
+TEST_F(SafetyLayerTest, StartsIdleAndDamps) {
+  EXPECT_EQ(layer_.mode(), HalMode::kIdle);
+  const SafetyOutput& out = tick(0);
+  EXPECT_EQ(out.status.mode, HalMode::kIdle);
+  EXPECT_FALSE(out.command_applied);
+  expect_torque(out, damping_torque(state_));
+  EXPECT_EQ(out.torque.tick, 0u);
+  EXPECT_EQ(out.status.tick, 0u);
+}
+
+TEST_F(SafetyLayerTest, IdleIgnoresAValidCommandThatActivationThenApplies) {
+  const JointCommand cmd = pd_command(10);
+  const SafetyOutput& idle = tick(10, &cmd);
+  EXPECT_EQ(idle.status.mode, HalMode::kIdle);
+  EXPECT_FALSE(idle.command_applied);
+  expect_torque(idle, damping_torque(state_));
+  EXPECT_EQ(idle.status.rejected_commands, 0u);
+
+  const SafetyOutput& active = tick(11, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(active.status.mode, HalMode::kActive);
+  EXPECT_TRUE(active.command_applied) << "the command for tick 10 is 1 tick old: still fresh";
+  expect_torque(active, expected_pd_torque(cmd, state_));
+}
+
+TEST_F(SafetyLayerTest, ActiveWithoutACommandYetDamps) {
+  const SafetyOutput& out = tick(3, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(out.status.mode, HalMode::kActive);
+  EXPECT_FALSE(out.command_applied);
+  expect_torque(out, damping_torque(state_));
+}
+
+TEST_F(SafetyLayerTest, ActiveResolvesTheJointPdLaw) {
+  activate_at(20);
+  for (std::uint64_t k = 21; k < 30; ++k) {
+    const JointCommand cmd = pd_command(k - 1);  // answers the previous state, as in lockstep
+    const SafetyOutput& out = tick(k, &cmd);
+    ASSERT_TRUE(out.command_applied);
+    EXPECT_FALSE(out.clamped.any());
+    expect_torque(out, expected_pd_torque(cmd, state_));
+  }
+  EXPECT_EQ(layer_.output().status.clamped_commands, 0u);
+}
+
+TEST_F(SafetyLayerTest, DampingRequestLatchesUntilActivate) {
+  activate_at(0);
+  const JointCommand cmd1 = pd_command(1);
+  EXPECT_EQ(tick(1, &cmd1, {ModeRequest::kDamping}).status.mode, HalMode::kDamping);
+  expect_torque(layer_.output(), damping_torque(state_));
+  const JointCommand cmd2 = pd_command(2);
+  EXPECT_FALSE(tick(2, &cmd2).command_applied) << "fresh commands do not leave damping";
+  EXPECT_EQ(layer_.mode(), HalMode::kDamping);
+  const SafetyOutput& out = tick(3, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(out.status.mode, HalMode::kActive);
+  EXPECT_TRUE(out.command_applied);
+  expect_torque(out, expected_pd_torque(cmd2, state_));
+  EXPECT_EQ(out.status.watchdog_trips, 0u);
+}
+
+TEST_F(SafetyLayerTest, EStopLatchesUntilResetAndHasZeroStiffness) {
+  activate_at(0);
+  EXPECT_EQ(tick(1, nullptr, {ModeRequest::kEStop}).status.mode, HalMode::kEStop);
+  expect_torque(layer_.output(), damping_torque(state_));
+  for (const ModeRequest r : {ModeRequest::kActivate, ModeRequest::kDamping}) {
+    const JointCommand cmd = pd_command(2);
+    EXPECT_EQ(tick(2, &cmd, {r}).status.mode, HalMode::kEStop);
+    EXPECT_FALSE(layer_.output().command_applied);
+  }
+  // A joint deep in its soft band gets no restoring torque in e-stop: pure damping.
+  HalState s = standing(3);
+  s.q_rad[2] = hyq_config().q_max_rad[2] - 0.01;
+  expect_torque(tick_state(s), damping_torque(s));
+  EXPECT_FALSE(layer_.output().in_soft_band.any());
+  EXPECT_EQ(tick(4, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+  EXPECT_EQ(tick(5, nullptr, {ModeRequest::kActivate}).status.mode, HalMode::kActive);
+}
+
+TEST_F(SafetyLayerTest, ResetFromEveryModeGoesIdle) {
+  activate_at(0);
+  EXPECT_EQ(tick(1, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+  EXPECT_EQ(tick(2, nullptr, {ModeRequest::kDamping}).status.mode, HalMode::kDamping);
+  EXPECT_EQ(tick(3, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+  EXPECT_EQ(tick(4, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+}
+
+TEST_F(SafetyLayerTest, RequestsOfOneTickApplyInOrder) {
+  EXPECT_EQ(tick(0, nullptr, {ModeRequest::kEStop, ModeRequest::kReset, ModeRequest::kActivate})
+                .status.mode,
+            HalMode::kActive);
+  EXPECT_EQ(tick(1, nullptr, {ModeRequest::kActivate, ModeRequest::kEStop}).status.mode,
+            HalMode::kEStop);
+}
+
+TEST_F(SafetyLayerTest, DriverFaultGivesZeroTorqueLatchedUntilAHealthyReset) {
+  activate_at(0);
+  const SafetyOutput& out = tick(1, nullptr, {}, /*driver_fault=*/true);
+  EXPECT_EQ(out.status.mode, HalMode::kFault);
+  EXPECT_TRUE(out.torque.tau_Nm.isZero(0.0));
+  EXPECT_EQ(tick(2, nullptr, {ModeRequest::kActivate}).status.mode, HalMode::kFault);
+  EXPECT_EQ(tick(3, nullptr, {ModeRequest::kEStop}).status.mode, HalMode::kFault);
+  EXPECT_EQ(tick(4, nullptr, {ModeRequest::kReset}, /*driver_fault=*/true).status.mode,
+            HalMode::kFault) << "the cause persists";
+  EXPECT_EQ(tick(5, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+}
+
+TEST_F(SafetyLayerTest, NonFiniteStateIsAFault) {
+  activate_at(0);
+  HalState s = standing(1);
+  s.qd_rad_s[9] = kNaN;
+  const SafetyOutput& out = tick_state(s);
+  EXPECT_EQ(out.status.mode, HalMode::kFault);
+  EXPECT_TRUE(out.torque.tau_Nm.allFinite());
+  EXPECT_TRUE(out.torque.tau_Nm.isZero(0.0));
+}
+
+TEST_F(SafetyLayerTest, StateTickGoingBackwardsIsAFault) {
+  activate_at(10);
+  EXPECT_EQ(tick(9).status.mode, HalMode::kFault);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Command validation
+
+TEST_F(SafetyLayerTest, NonFiniteCommandsAreRejectedCountedAndTheLastGoodOneKept) {
+  activate_at(0);
+  const JointCommand good = pd_command(0);
+  int expected_rejections = 0;
+  for (int field = 0; field < 5; ++field) {
+    JointCommand bad = pd_command(1);
+    const double value = field % 2 == 0 ? kNaN : -kInf;
+    JointVector* fields[] = {&bad.tau_ff_Nm, &bad.q_des_rad, &bad.qd_des_rad_s, &bad.kp_Nm_rad,
+                             &bad.kd_Nm_s_rad};
+    (*fields[field])[field + 3] = value;
+    const SafetyOutput& out = tick(1, &bad);
+    ++expected_rejections;
+    EXPECT_EQ(out.status.rejected_commands, static_cast<std::uint32_t>(expected_rejections));
+    EXPECT_EQ(out.last_rejection, RejectReason::kNonFinite);
+    EXPECT_EQ(out.status.mode, HalMode::kActive);
+    ASSERT_TRUE(out.command_applied);
+    EXPECT_TRUE(out.torque.tau_Nm.allFinite());
+    expect_torque(out, expected_pd_torque(good, state_));
+  }
+}
+
+TEST_F(SafetyLayerTest, OutOfRangeGainsAndTargetsAreRejected) {
+  activate_at(0);
+  const SafetyConfig cfg = hyq_config();
+  struct Case {
+    const char* what;
+    void (*mutate)(JointCommand&, const SafetyConfig&);
+    RejectReason reason;
+  };
+  const Case cases[] = {
+      {"negative kp", [](JointCommand& c, const SafetyConfig&) { c.kp_Nm_rad[1] = -1.0; },
+       RejectReason::kGainOutOfRange},
+      {"kp above max",
+       [](JointCommand& c, const SafetyConfig& k) { c.kp_Nm_rad[4] = k.kp_max_Nm_rad * 1.01; },
+       RejectReason::kGainOutOfRange},
+      {"negative kd", [](JointCommand& c, const SafetyConfig&) { c.kd_Nm_s_rad[0] = -0.1; },
+       RejectReason::kGainOutOfRange},
+      {"kd above max",
+       [](JointCommand& c, const SafetyConfig& k) { c.kd_Nm_s_rad[11] = k.kd_max_Nm_s_rad + 1.0; },
+       RejectReason::kGainOutOfRange},
+      {"q_des above the hard limit",
+       [](JointCommand& c, const SafetyConfig& k) { c.q_des_rad[2] = k.q_max_rad[2] + 1e-3; },
+       RejectReason::kTargetOutOfRange},
+      {"q_des below the hard limit",
+       [](JointCommand& c, const SafetyConfig& k) { c.q_des_rad[6] = k.q_min_rad[6] - 1e-3; },
+       RejectReason::kTargetOutOfRange},
+      {"qd_des too fast",
+       [](JointCommand& c, const SafetyConfig& k) { c.qd_des_rad_s[7] = -k.qd_max_rad_s[7] - 0.1; },
+       RejectReason::kTargetOutOfRange},
+  };
+  std::uint32_t rejections = 0;
+  for (const Case& c : cases) {
+    JointCommand cmd = pd_command(1);
+    c.mutate(cmd, cfg);
+    const SafetyOutput& out = tick(1, &cmd);
+    EXPECT_EQ(out.status.rejected_commands, ++rejections) << c.what;
+    EXPECT_EQ(out.last_rejection, c.reason) << c.what;
+  }
+  // Targets of joints whose gain is zero are unused, so they are not checked.
+  JointCommand torque_only = pd_command(1);
+  torque_only.kp_Nm_rad[2] = 0.0;
+  torque_only.q_des_rad[2] = 100.0;
+  torque_only.kd_Nm_s_rad[7] = 0.0;
+  torque_only.qd_des_rad_s[7] = -100.0;
+  const SafetyOutput& out = tick(1, &torque_only);
+  EXPECT_EQ(out.status.rejected_commands, rejections);
+  expect_torque(out, expected_pd_torque(torque_only, state_));
+}
+
+TEST_F(SafetyLayerTest, CommandTicksAreChecked) {
+  activate_at(10);
+  const JointCommand future = pd_command(12);
+  EXPECT_EQ(tick(11, &future).last_rejection, RejectReason::kFutureTick);
+  const JointCommand newest = pd_command(11);
+  EXPECT_TRUE(tick(11, &newest).command_applied);
+  EXPECT_EQ(layer_.output().status.rejected_commands, 1u);
+  const JointCommand older = pd_command(10);
+  EXPECT_EQ(tick(12, &older).last_rejection, RejectReason::kOutOfOrder);
+  JointCommand same_tick = pd_command(11);
+  same_tick.tau_ff_Nm.setConstant(1.0);
+  const SafetyOutput& replaced = tick(12, &same_tick);
+  EXPECT_EQ(replaced.status.rejected_commands, 2u) << "a second command for the same tick replaces";
+  expect_torque(replaced, expected_pd_torque(same_tick, state_));
+}
+
+TEST_F(SafetyLayerTest, ACommandOlderThanTheWatchdogIsRejectedOnArrival) {
+  const JointCommand cmd = pd_command(100);
+  EXPECT_EQ(tick(100 + kWatchdogTicks, &cmd).status.rejected_commands, 0u);
+  const JointCommand old = pd_command(101);
+  EXPECT_EQ(tick(102 + kWatchdogTicks, &old).last_rejection, RejectReason::kTooOld);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Clamping
+
+TEST_F(SafetyLayerTest, TorquesAreClampedToTheirLimitsAndCounted) {
+  activate_at(0);
+  JointCommand cmd = pd_command(1);
+  cmd.tau_ff_Nm[3] = 400.0;
+  cmd.tau_ff_Nm[8] = -1e6;
+  const SafetyOutput& out = tick(1, &cmd);
+  ASSERT_TRUE(out.command_applied);
+  EXPECT_DOUBLE_EQ(out.torque.tau_Nm[3], 150.0);
+  EXPECT_DOUBLE_EQ(out.torque.tau_Nm[8], -150.0);
+  EXPECT_TRUE(out.clamped[3]);
+  EXPECT_TRUE(out.clamped[8]);
+  EXPECT_EQ(out.clamped.count(), 2u);
+  EXPECT_EQ(out.status.clamped_commands, 1u) << "one command, however many joints";
+  JointVector expected = expected_pd_torque(cmd, state_);
+  expected[3] = 150.0;
+  expected[8] = -150.0;
+  expect_torque(out, expected);
+  EXPECT_EQ(out.status.rejected_commands, 0u);
+  EXPECT_EQ(tick(2).status.clamped_commands, 2u) << "the command stays in force";
+}
+
+TEST_F(SafetyLayerTest, DampingTorqueIsClampedToo) {
+  HalState s = standing(0);
+  s.qd_rad_s[5] = 50.0;  // −D q̇ = −400 N m
+  const SafetyOutput& out = tick_state(s);
+  EXPECT_DOUBLE_EQ(out.torque.tau_Nm[5], -150.0);
+  EXPECT_TRUE(out.clamped[5]);
+  EXPECT_EQ(out.status.clamped_commands, 0u) << "only controller commands count";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Watchdog
+
+TEST_F(SafetyLayerTest, WatchdogTripsExactlyOneTickAfterItsLimit) {
+  activate_at(0);
+  const JointCommand cmd = pd_command(10);
+  for (std::uint64_t k = 10; k <= 10 + kWatchdogTicks; ++k) {
+    const SafetyOutput& out = tick(k, k == 10 ? &cmd : nullptr);
+    ASSERT_EQ(out.status.mode, HalMode::kActive) << "tick " << k;
+    ASSERT_TRUE(out.command_applied) << "tick " << k;
+    expect_torque(out, expected_pd_torque(cmd, state_));
+  }
+  const SafetyOutput& tripped = tick(11 + kWatchdogTicks);
+  EXPECT_EQ(tripped.status.mode, HalMode::kDamping);
+  EXPECT_EQ(tripped.status.watchdog_trips, 1u);
+  EXPECT_FALSE(tripped.command_applied);
+  expect_torque(tripped, damping_torque(state_));
+
+  // Latched: a fresh command does not bring the controller back, a request does.
+  const JointCommand fresh = pd_command(12 + kWatchdogTicks);
+  EXPECT_EQ(tick(12 + kWatchdogTicks, &fresh).status.mode, HalMode::kDamping);
+  const SafetyOutput& back = tick(13 + kWatchdogTicks, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(back.status.mode, HalMode::kActive);
+  EXPECT_TRUE(back.command_applied);
+  EXPECT_EQ(back.status.watchdog_trips, 1u);
+}
+
+TEST_F(SafetyLayerTest, WatchdogCountsFromActivationWhenNoCommandComes) {
+  EXPECT_EQ(tick(100, nullptr, {ModeRequest::kActivate}).status.mode, HalMode::kActive);
+  for (std::uint64_t k = 101; k <= 100 + kWatchdogTicks; ++k) {
+    ASSERT_EQ(tick(k).status.mode, HalMode::kActive) << "tick " << k;
+  }
+  EXPECT_EQ(tick(101 + kWatchdogTicks).status.mode, HalMode::kDamping);
+  EXPECT_EQ(layer_.output().status.watchdog_trips, 1u);
+  // Re-activation re-arms it from the new activation tick.
+  EXPECT_EQ(tick(200, nullptr, {ModeRequest::kActivate}).status.mode, HalMode::kActive);
+  EXPECT_EQ(tick(200 + kWatchdogTicks).status.mode, HalMode::kActive);
+  EXPECT_EQ(tick(201 + kWatchdogTicks).status.watchdog_trips, 2u);
+}
+
+TEST_F(SafetyLayerTest, RejectedCommandsDoNotFeedTheWatchdog) {
+  activate_at(0);
+  for (std::uint64_t k = 1; k <= kWatchdogTicks; ++k) {
+    JointCommand bad = pd_command(k);
+    bad.kp_Nm_rad[0] = kNaN;
+    ASSERT_EQ(tick(k, &bad).status.mode, HalMode::kActive);
+  }
+  JointCommand bad = pd_command(kWatchdogTicks + 1);
+  bad.kp_Nm_rad[0] = kNaN;
+  const SafetyOutput& out = tick(kWatchdogTicks + 1, &bad);
+  EXPECT_EQ(out.status.mode, HalMode::kDamping);
+  EXPECT_EQ(out.status.rejected_commands, kWatchdogTicks + 1);
+}
+
+TEST_F(SafetyLayerTest, AStaleCommandIsNotAppliedAfterActivation) {
+  const JointCommand cmd = pd_command(0);
+  tick(0, &cmd);
+  const SafetyOutput& out = tick(50, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(out.status.mode, HalMode::kActive);
+  EXPECT_FALSE(out.command_applied) << "50 ticks old";
+  expect_torque(out, damping_torque(state_));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Soft limits
+
+TEST_F(SafetyLayerTest, SoftLimitsAddAContinuousRestoringSpringDamper) {
+  const SafetyConfig cfg = hyq_config();
+  activate_at(0);
+  JointCommand cmd = pd_command(0);
+  cmd.kp_Nm_rad.setZero();
+  cmd.kd_Nm_s_rad.setZero();
+  const int kfe = joint_index(Leg::LF, LegJoint::KFE);
+  const int haa = joint_index(Leg::RH, LegJoint::HAA);
+  const double upper_edge = cfg.q_max_rad[kfe] - kMargin;
+  const double lower_edge = cfg.q_min_rad[haa] + kMargin;
+
+  // At the band's edge: nothing added (continuity).
+  HalState s = standing(1);
+  s.q_rad[kfe] = upper_edge;
+  s.qd_rad_s[kfe] = 0.3;
+  EXPECT_NEAR(tick_state(s, &cmd).torque.tau_Nm[kfe], cmd.tau_ff_Nm[kfe], 1e-12);
+  EXPECT_FALSE(layer_.output().in_soft_band[kfe]);
+
+  // Inside, moving outward: spring + damper.
+  s = standing(2);
+  s.q_rad[kfe] = upper_edge + 0.02;
+  s.qd_rad_s[kfe] = 0.3;
+  s.q_rad[haa] = lower_edge - 0.01;
+  s.qd_rad_s[haa] = -0.2;
+  const SafetyOutput& out = tick_state(s, &cmd);
+  EXPECT_NEAR(out.torque.tau_Nm[kfe], cmd.tau_ff_Nm[kfe] - kSoftK * 0.02 - kSoftD * 0.3, 1e-9);
+  EXPECT_NEAR(out.torque.tau_Nm[haa], cmd.tau_ff_Nm[haa] + kSoftK * 0.01 + kSoftD * 0.2, 1e-9);
+  EXPECT_TRUE(out.in_soft_band[kfe]);
+  EXPECT_TRUE(out.in_soft_band[haa]);
+  EXPECT_EQ(out.in_soft_band.count(), 2u);
+  EXPECT_EQ(out.status.soft_limit_events, 2u);
+
+  // Inside, moving back in: the spring only.
+  s = standing(3);
+  s.q_rad[kfe] = upper_edge + 0.02;
+  s.qd_rad_s[kfe] = -0.3;
+  s.q_rad[haa] = lower_edge - 0.01;
+  s.qd_rad_s[haa] = 0.2;
+  const SafetyOutput& back = tick_state(s, &cmd);
+  EXPECT_NEAR(back.torque.tau_Nm[kfe], cmd.tau_ff_Nm[kfe] - kSoftK * 0.02, 1e-9);
+  EXPECT_NEAR(back.torque.tau_Nm[haa], cmd.tau_ff_Nm[haa] + kSoftK * 0.01, 1e-9);
+  EXPECT_EQ(back.status.soft_limit_events, 2u) << "staying in the band is one event";
+
+  // Leave and re-enter: one more event.
+  tick(4, &cmd);
+  EXPECT_FALSE(layer_.output().in_soft_band.any());
+  s = standing(5);
+  s.q_rad[kfe] = upper_edge + 0.001;
+  EXPECT_EQ(tick_state(s, &cmd).status.soft_limit_events, 3u);
+}
+
+TEST_F(SafetyLayerTest, SoftLimitsActInDampingMode) {
+  const SafetyConfig cfg = hyq_config();
+  HalState s = standing(0);
+  const int hfe = joint_index(Leg::LH, LegJoint::HFE);
+  s.q_rad[hfe] = cfg.q_max_rad[hfe] - kMargin + 0.03;
+  s.qd_rad_s[hfe] = 0.0;
+  const SafetyOutput& out = tick_state(s);
+  EXPECT_EQ(out.status.mode, HalMode::kIdle);
+  EXPECT_NEAR(out.torque.tau_Nm[hfe], -kSoftK * 0.03, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Real-time properties and the bridge loop
+
+TEST_F(SafetyLayerTest, StepDoesNotAllocate) {
+  JointCommand good = pd_command(0);
+  JointCommand bad = pd_command(0);
+  bad.tau_ff_Nm[0] = kNaN;
+  const std::array<ModeRequest, 2> requests{ModeRequest::kReset, ModeRequest::kActivate};
+  HalState s = standing(0);
+  const groove::testing::AllocationCounter allocations;
+  for (std::uint64_t k = 0; k < 2000; ++k) {
+    s.tick = k;
+    s.q_rad[2] = (k % 50 < 10) ? hyq_config().q_max_rad[2] - 0.01 : -1.5;
+    good.tick = k;
+    bad.tick = k;
+    SafetyInputs in;
+    in.command = (k % 7 == 0) ? &bad : (k % 100 < 80 ? &good : nullptr);
+    if (k % 300 == 0) in.mode_requests = requests;
+    in.driver_fault = (k == 1500);
+    layer_.step(s, in);
+  }
+  EXPECT_EQ(allocations.count(), 0u);
+  EXPECT_GT(layer_.output().status.watchdog_trips, 0u);
+  EXPECT_GT(layer_.output().status.rejected_commands, 0u);
+}
+
+TEST(SafetyLayerBridge, TheBridgeLoopWritesWhatTheLayerResolves) {
+  MockDriver driver;
+  for (std::uint64_t k = 0; k < 10; ++k) driver.push_state(standing(k));
+  ASSERT_EQ(driver.configure(DriverConfig{.period_s = 0.001, .parameters_file = ""}),
+            DriverStatus::kOk);
+  ASSERT_EQ(driver.activate(), DriverStatus::kOk);
+  SafetyLayer layer(hyq_config());
+  const std::array<ModeRequest, 1> activate{ModeRequest::kActivate};
+  JointCommand cmd;
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    HalState s;
+    ASSERT_EQ(driver.read(s), DriverStatus::kOk);
+    s.tick = k;
+    SafetyInputs in;
+    if (k > 0) {
+      cmd = pd_command(k - 1);
+      in.command = &cmd;
+    }
+    if (k == 2) in.mode_requests = activate;
+    const SafetyOutput& out = layer.step(s, in);
+    ASSERT_EQ(driver.write(out.torque), DriverStatus::kOk);
+    const JointVector expected = k < 2 ? damping_torque(s) : expected_pd_torque(cmd, s);
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_NEAR(driver.last_write().tau_Nm[j], expected[j], 1e-12) << "tick " << k;
+    }
+    EXPECT_EQ(driver.last_write().tick, k);
+  }
+  EXPECT_EQ(driver.write_count(), 10u);
+}
+
+}  // namespace
+}  // namespace groove::driver
