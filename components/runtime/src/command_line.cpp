@@ -19,6 +19,8 @@ std::vector<OptionSpec> common_options() {
        "DDS participant profile (default: $GROOVE_DDS_PROFILE or groove_localhost)"},
       {"dds-profiles-file", OptionKind::kValue,
        "DDS XML profiles file (default: $GROOVE_DDS_PROFILES_FILE or deploy/dds/localhost.xml)"},
+      {"dds-interface", OptionKind::kValue,
+       "bind the profile's UDPv4 transports to this network interface (default: $GROOVE_DDS_INTERFACE)"},
   };
 }
 
@@ -96,6 +98,7 @@ DdsOptions CommandLine::dds_options() const {
   }
   if (const auto profile = value("dds-profile")) options.profile = *profile;
   if (const auto file = value("dds-profiles-file")) options.profiles_file = *file;
+  if (const auto interface_name = value("dds-interface")) options.interface_name = *interface_name;
   return options;
 }
 

@@ -1,13 +1,18 @@
 #include "groove/runtime/participant.hpp"
 
 #include <cstdlib>
-#include <mutex>
+#include <memory>
 #include <stdexcept>
+
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <netinet/in.h>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include "groove/runtime/log.hpp"
 #include "message_registry.hpp"
@@ -23,7 +28,51 @@ std::string environment_or(const char* name, const std::string& fallback) {
   return value != nullptr && *value != '\0' ? std::string(value) : fallback;
 }
 
+// Restricts every UDPv4 transport of the profile to one interface's address.
+void bind_to_interface(dds::DomainParticipantQos& qos, const std::string& interface_name, const std::string& profile) {
+  const std::string address = interface_ipv4_address(interface_name);
+  if (qos.transport().use_builtin_transports) {
+    throw std::runtime_error("profile '" + profile + "' uses Fast DDS's builtin transports: binding it to " +
+                             interface_name + " needs a profile with an explicit UDPv4 transport (e.g. groove_lan)");
+  }
+  int bound = 0;
+  for (auto& descriptor : qos.transport().user_transports) {
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(descriptor)) {
+      // The descriptor object is shared with the loaded profile: copy it before changing it.
+      auto bound_udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(*udp);
+      bound_udp->interfaceWhiteList = {address};
+      descriptor = bound_udp;
+      ++bound;
+    }
+  }
+  if (bound == 0) {
+    throw std::runtime_error("profile '" + profile + "' has no UDPv4 transport to bind to " + interface_name);
+  }
+  GROOVE_LOG_INFO("UDPv4 bound to %s (%s)", interface_name.c_str(), address.c_str());
+}
+
 }  // namespace
+
+std::string interface_ipv4_address(const std::string& interface_name) {
+  ifaddrs* addresses = nullptr;
+  if (getifaddrs(&addresses) != 0) throw std::runtime_error("cannot list the network interfaces");
+  std::string found;
+  bool exists = false;
+  for (const ifaddrs* entry = addresses; entry != nullptr; entry = entry->ifa_next) {
+    if (interface_name != entry->ifa_name) continue;
+    exists = true;
+    if (entry->ifa_addr != nullptr && entry->ifa_addr->sa_family == AF_INET && found.empty()) {
+      char text[INET_ADDRSTRLEN];
+      const auto* ipv4 = reinterpret_cast<const sockaddr_in*>(entry->ifa_addr);
+      inet_ntop(AF_INET, &ipv4->sin_addr, text, sizeof text);
+      found = text;
+    }
+  }
+  freeifaddrs(addresses);
+  if (!exists) throw std::runtime_error("network interface '" + interface_name + "' does not exist");
+  if (found.empty()) throw std::runtime_error("network interface '" + interface_name + "' has no IPv4 address");
+  return found;
+}
 
 DdsOptions dds_options_from_environment() {
   DdsOptions options;
@@ -36,6 +85,7 @@ DdsOptions dds_options_from_environment() {
   options.domain_id = static_cast<std::uint32_t>(value);
   options.profiles_file = environment_or("GROOVE_DDS_PROFILES_FILE", GROOVE_DEFAULT_DDS_PROFILES_FILE);
   options.profile = environment_or("GROOVE_DDS_PROFILE", "groove_localhost");
+  options.interface_name = environment_or("GROOVE_DDS_INTERFACE", "");
   return options;
 }
 
@@ -52,6 +102,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
                              options_.profile + "'");
   }
   qos.name(name_);
+  if (!options_.interface_name.empty()) bind_to_interface(qos, options_.interface_name, options_.profile);
   participant_ = factory->create_participant(options_.domain_id, qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create the DDS participant '" + name_ + "' (profile '" +

@@ -76,3 +76,14 @@ TEST(Participant, UnknownProfileIsAClearError) {
 
 }  // namespace
 }  // namespace groove::runtime
+
+namespace groove::runtime {
+namespace {
+
+TEST(Participant, InterfaceNamesResolveToTheirIpv4Address) {
+  EXPECT_EQ(interface_ipv4_address("lo"), "127.0.0.1");
+  EXPECT_THROW(interface_ipv4_address("no-such-if0"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace groove::runtime

@@ -25,7 +25,15 @@ struct DdsOptions {
   std::uint32_t domain_id = 0;   // env GROOVE_DOMAIN_ID when not set on the command line
   std::string profiles_file;     // XML file with participant profiles
   std::string profile;           // participant profile name inside it
+  // Network interface (e.g. "eth1") the profile's UDPv4 transports are bound to; empty: as the
+  // profile says. Fast DDS 2.9 whitelists addresses only, so the name is resolved to the
+  // interface's IPv4 address when the participant is created (env GROOVE_DDS_INTERFACE).
+  std::string interface_name;
 };
+
+// The IPv4 address of a network interface, e.g. "10.231.0.1"; throws naming the interface when it
+// does not exist or has no IPv4 address.
+std::string interface_ipv4_address(const std::string& interface_name);
 
 // DdsOptions from the environment, with the defaults above filled in.
 DdsOptions dds_options_from_environment();
