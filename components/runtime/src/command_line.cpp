@@ -21,6 +21,9 @@ std::vector<OptionSpec> common_options() {
        "DDS XML profiles file (default: $GROOVE_DDS_PROFILES_FILE or deploy/dds/localhost.xml)"},
       {"dds-interface", OptionKind::kValue,
        "bind the profile's UDPv4 transports to this network interface (default: $GROOVE_DDS_INTERFACE)"},
+      {"dds-security-dir", OptionKind::kValue,
+       "turn DDS Security on with the artefacts of deploy/security/make-pki.sh ($GROOVE_DDS_SECURITY_DIR)"},
+      {"dds-identity", OptionKind::kValue, "this process's identity in the security folder ($GROOVE_DDS_IDENTITY)"},
   };
 }
 
@@ -99,6 +102,8 @@ DdsOptions CommandLine::dds_options() const {
   if (const auto profile = value("dds-profile")) options.profile = *profile;
   if (const auto file = value("dds-profiles-file")) options.profiles_file = *file;
   if (const auto interface_name = value("dds-interface")) options.interface_name = *interface_name;
+  if (const auto directory = value("dds-security-dir")) options.security_dir = *directory;
+  if (const auto identity = value("dds-identity")) options.identity = *identity;
   return options;
 }
 

@@ -1,6 +1,7 @@
 #include "groove/runtime/participant.hpp"
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -51,6 +52,30 @@ void bind_to_interface(dds::DomainParticipantQos& qos, const std::string& interf
   GROOVE_LOG_INFO("UDPv4 bound to %s (%s)", interface_name.c_str(), address.c_str());
 }
 
+// Authentication (PKI-DH), access control (signed governance and permissions) and encryption
+// (AES-GCM-GMAC) with the artefacts of deploy/security/make-pki.sh.
+void enable_security(dds::DomainParticipantQos& qos, const std::string& directory, const std::string& identity) {
+  if (identity.empty()) throw std::runtime_error("DDS security is on (" + directory + ") but no identity is given");
+  const std::filesystem::path dir = std::filesystem::absolute(directory);
+  const auto file = [&](const std::filesystem::path& relative) {
+    const auto path = dir / relative;
+    if (!std::filesystem::exists(path)) throw std::runtime_error("DDS security: missing " + path.string());
+    return "file://" + path.string();
+  };
+  auto& properties = qos.properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file("ca_cert.pem"));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(std::filesystem::path(identity) / "cert.pem"));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(std::filesystem::path(identity) / "key.pem"));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file("ca_cert.pem"));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.smime"));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                          file(std::filesystem::path(identity) / "permissions.smime"));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  GROOVE_LOG_INFO("DDS security on: identity '%s' from %s", identity.c_str(), dir.c_str());
+}
+
 }  // namespace
 
 std::string interface_ipv4_address(const std::string& interface_name) {
@@ -86,6 +111,8 @@ DdsOptions dds_options_from_environment() {
   options.profiles_file = environment_or("GROOVE_DDS_PROFILES_FILE", GROOVE_DEFAULT_DDS_PROFILES_FILE);
   options.profile = environment_or("GROOVE_DDS_PROFILE", "groove_localhost");
   options.interface_name = environment_or("GROOVE_DDS_INTERFACE", "");
+  options.security_dir = environment_or("GROOVE_DDS_SECURITY_DIR", "");
+  options.identity = environment_or("GROOVE_DDS_IDENTITY", "");
   return options;
 }
 
@@ -103,6 +130,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name)
   }
   qos.name(name_);
   if (!options_.interface_name.empty()) bind_to_interface(qos, options_.interface_name, options_.profile);
+  if (!options_.security_dir.empty()) enable_security(qos, options_.security_dir, options_.identity);
   participant_ = factory->create_participant(options_.domain_id, qos);
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create the DDS participant '" + name_ + "' (profile '" +

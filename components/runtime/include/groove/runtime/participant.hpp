@@ -29,6 +29,11 @@ struct DdsOptions {
   // profile says. Fast DDS 2.9 whitelists addresses only, so the name is resolved to the
   // interface's IPv4 address when the participant is created (env GROOVE_DDS_INTERFACE).
   std::string interface_name;
+  // DDS Security (deploy/security/make-pki.sh): the artefact folder and this process's identity in
+  // it (a subfolder with cert.pem, key.pem, permissions.smime). Empty: no security. Env
+  // GROOVE_DDS_SECURITY_DIR and GROOVE_DDS_IDENTITY.
+  std::string security_dir;
+  std::string identity;
 };
 
 // The IPv4 address of a network interface, e.g. "10.231.0.1"; throws naming the interface when it
