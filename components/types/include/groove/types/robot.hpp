@@ -34,4 +34,11 @@ using FootForces = std::array<Eigen::Vector3d, kNumLegs>;
 using FootPositions = std::array<Eigen::Vector3d, kNumLegs>;
 using FootFlags = std::array<bool, kNumLegs>;
 
+// Eigen leaves fixed-size vectors uninitialised: every per-foot array starts from this.
+inline std::array<Eigen::Vector3d, kNumLegs> zero_per_foot() {
+  std::array<Eigen::Vector3d, kNumLegs> values;
+  for (auto& v : values) v.setZero();
+  return values;
+}
+
 }  // namespace groove

@@ -44,11 +44,11 @@ struct PlannerReference {
   Eigen::Vector3d w_WB{Eigen::Vector3d::Zero()};          // rad/s, world frame
   Eigen::Vector3d wd_WB{Eigen::Vector3d::Zero()};         // rad/s², world frame
   FootFlags stance{};
-  FootPositions n_W{};                                    // unit terrain normal per foot
+  FootPositions n_W{zero_per_foot()};                                    // unit terrain normal per foot
   std::array<double, kNumLegs> mu{};
-  FootPositions p_WF{};                                   // foothold or swing target, m
-  FootPositions v_WF{};                                   // m/s
-  FootPositions a_WF{};                                   // m/s²
+  FootPositions p_WF{zero_per_foot()};                                   // foothold or swing target, m
+  FootPositions v_WF{zero_per_foot()};                                   // m/s
+  FootPositions a_WF{zero_per_foot()};                                   // m/s²
 };
 
 // `wbc/grf`
@@ -59,7 +59,7 @@ enum class QpStatus : std::uint8_t {
 struct GrfReport {
   std::uint64_t tick = 0;
   FootFlags stance{};
-  FootForces f_W{};                                        // N, ground on robot
+  FootForces f_W{zero_per_foot()};                                        // N, ground on robot
   QpStatus qp_status = QpStatus::kNotSolved;
   std::uint32_t qp_iterations = 0;
   double qp_solve_time_us = 0.0;
@@ -96,9 +96,9 @@ struct GroundTruth {
   Eigen::Vector3d p_WC{Eigen::Vector3d::Zero()};
   Eigen::Vector3d v_WC{Eigen::Vector3d::Zero()};
   FootFlags foot_contact{};
-  FootPositions p_WF{};
-  FootForces f_W{};                                        // terrain on foot
-  FootPositions v_slip_W{};
+  FootPositions p_WF{zero_per_foot()};
+  FootForces f_W{zero_per_foot()};                                        // terrain on foot
+  FootPositions v_slip_W{zero_per_foot()};
 };
 
 // The base state a component uses when started with `--state-source ground-truth` (simulation

@@ -1,0 +1,1 @@
+groove_add_executable(groove-estimator SOURCES main.cpp DEPS groove::estimation groove::runtime)

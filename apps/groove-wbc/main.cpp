@@ -1,0 +1,219 @@
+// groove-wbc: the whole-body controller as a process. Answers every hal/state tick k with a
+// wbc/command for tick k (and wbc/grf), computed from hal/state k, the base state of tick k
+// (estimator/state, or sim/ground_truth with --state-source ground-truth: simulation only) and
+// planner/reference k. While its inputs are not usable (estimator not converged, planner idle)
+// it answers with joint damping, so a lockstep bridge never waits on it.
+
+#include <chrono>
+
+#include "groove/control/whole_body_controller.hpp"
+#include "groove/model/urdf.hpp"
+#include "groove/runtime/command_line.hpp"
+#include "groove/runtime/conversions.hpp"
+#include "groove/runtime/heartbeat.hpp"
+#include "groove/runtime/log.hpp"
+#include "groove/runtime/pubsub.hpp"
+#include "groove/runtime/reject_counter.hpp"
+#include "groove/runtime/shutdown.hpp"
+#include "groove/runtime/tick_sync.hpp"
+
+namespace {
+
+using namespace groove;
+using namespace std::chrono_literals;
+
+struct ShellConfig {
+  std::string urdf;
+  std::string joint_map;
+  control::WbcConfig wbc;
+  std::int64_t decimation = 1;
+  std::chrono::nanoseconds input_timeout{};
+  double idle_damping = 0.0;
+};
+
+ShellConfig load_config(const runtime::Parameters& p) {
+  ShellConfig c;
+  c.urdf = p.get_existing_path("robot.urdf");
+  c.joint_map = p.get_existing_path("robot.joint_map");
+  const runtime::Range gain{0.0, 1e6};
+  c.wbc.rate_hz = p.get_double("wbc.rate_hz", {1.0, 10000.0});
+  c.decimation = p.get_int("wbc.decimation", 1, 100);
+  c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(p.get_double("wbc.input_timeout_s", {1e-3, 60.0})));
+  c.wbc.kp_com = p.get_vector3("wbc.kp_com", gain);
+  c.wbc.kd_com = p.get_vector3("wbc.kd_com", gain);
+  c.wbc.kp_base = p.get_vector3("wbc.kp_base", gain);
+  c.wbc.kd_base = p.get_vector3("wbc.kd_base", gain);
+  const auto s = p.get_doubles("wbc.s_diag", 6, {0.0, 1e6});
+  c.wbc.s_diag = Eigen::Map<const qp::Vector6d>(s.data());
+  c.wbc.alpha = p.get_double("wbc.alpha", {1e-12, 1e3});
+  c.wbc.w_diag = p.get_vector3("wbc.w_diag", {1e-9, 1e6});
+  c.wbc.f_min_N = p.get_double("wbc.f_min_N", {0.0, 1e4});
+  c.wbc.f_max_N = p.get_double("wbc.f_max_N", {0.0, 1e5});
+  if (c.wbc.f_min_N > c.wbc.f_max_N) {
+    throw runtime::ParameterError(p.source() + ": key 'wbc.f_min_N': value " + std::to_string(c.wbc.f_min_N) +
+                                  " is above wbc.f_max_N");
+  }
+  c.wbc.kp_swing = p.get_vector3("wbc.kp_swing", gain);
+  c.wbc.kd_swing = p.get_vector3("wbc.kd_swing", gain);
+  c.wbc.base_com_approximation = p.get_bool("wbc.base_com_approximation");
+  c.wbc.torque_limits_in_qp = p.get_bool("wbc.torque_limits_in_qp");
+  c.wbc.torque_limit_margin = p.get_double("wbc.torque_limit_margin", {0.01, 1.0});
+  c.wbc.fallback_blend_s = p.get_double("wbc.fallback_blend_s", {0.0, 10.0});
+  c.idle_damping = p.get_double("wbc.idle_damping_Nm_s_rad", {0.0, 1e3});
+  p.require_all_used();
+  return c;
+}
+
+int wbc_main(const runtime::CommandLine& command_line) {
+  const auto source = command_line.value("state-source").value_or("estimator");
+  if (source != "estimator" && source != "ground-truth") {
+    throw runtime::UsageError("--state-source must be 'estimator' or 'ground-truth'");
+  }
+  const auto parameters = command_line.parameters();
+  const ShellConfig config = load_config(parameters);
+  GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
+  if (source == "ground-truth") GROOVE_LOG_WARN("state source: sim/ground_truth (simulation only)");
+
+  const model::Model model = model::load_urdf(config.urdf);
+  control::WholeBodyController controller(model, model::load_joint_map(config.joint_map), config.wbc);
+
+  runtime::Participant participant(command_line.dds_options(), "groove-wbc");
+  runtime::HeartbeatPublisher heartbeat(participant, "groove-wbc", 1.0 / config.wbc.rate_hz);
+  runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
+  runtime::Subscriber<msg::PlannerReference> reference_reader(participant, runtime::topics::kPlannerReference);
+  std::optional<runtime::Subscriber<msg::EstimatorState>> estimate_reader;
+  std::optional<runtime::Subscriber<msg::GroundTruth>> truth_reader;
+  if (source == "estimator") {
+    estimate_reader.emplace(participant, runtime::topics::kEstimatorState);
+  } else {
+    truth_reader.emplace(participant, runtime::topics::kGroundTruth);
+  }
+  runtime::Publisher<msg::WbcCommand> command_writer(participant, runtime::topics::kWbcCommand);
+  runtime::Publisher<msg::WbcGrf> grf_writer(participant, runtime::topics::kWbcGrf);
+
+  // Messages and plain values live here for the whole run: nothing is allocated per tick.
+  msg::HalState hal_msg;
+  msg::PlannerReference reference_msg;
+  msg::EstimatorState estimate_msg;
+  msg::GroundTruth truth_msg;
+  msg::WbcCommand command_msg;
+  msg::WbcGrf grf_msg;
+  HalState hal;
+  PlannerReference reference;
+  BaseState base;
+  GroundTruth truth;
+  JointCommand command;
+  GrfReport report;
+  runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference"), base_rejects("base state");
+
+  runtime::TickSynchronizer<HalState, BaseState, PlannerReference> sync({0, 0, 0}, config.input_timeout);
+  std::optional<std::uint64_t> next_tick;   // oldest hal/state tick not answered yet
+  std::uint64_t newest_tick = 0;
+  std::uint64_t computed = 0, idle = 0, skipped = 0;
+  heartbeat.set_state(ProcessState::kReady);
+
+  while (!runtime::shutdown_requested()) {
+    hal_reader.wait(20ms);
+    while (hal_reader.take(hal_msg)) {
+      const auto result = runtime::from_msg(hal_msg, hal);
+      if (!result.ok()) {
+        hal_rejects.reject(result, hal_msg.header().tick());
+        continue;
+      }
+      sync.offer<0>(hal.tick, hal);
+      newest_tick = hal.tick;
+      if (!next_tick) next_tick = hal.tick;
+    }
+    while (reference_reader.take(reference_msg)) {
+      const auto result = runtime::from_msg(reference_msg, reference);
+      if (result.ok()) {
+        sync.offer<2>(reference.tick, reference);
+      } else {
+        reference_rejects.reject(result, reference_msg.header().tick());
+      }
+    }
+    if (estimate_reader) {
+      while (estimate_reader->take(estimate_msg)) {
+        const auto result = runtime::from_msg(estimate_msg, base);
+        if (result.ok()) {
+          sync.offer<1>(base.tick, base);
+        } else {
+          base_rejects.reject(result, estimate_msg.header().tick());
+        }
+      }
+    } else {
+      while (truth_reader->take(truth_msg)) {
+        const auto result = runtime::from_msg(truth_msg, truth);
+        if (result.ok()) {
+          sync.offer<1>(truth.tick, base_state_from_ground_truth(truth));
+        } else {
+          base_rejects.reject(result, truth_msg.header().tick());
+        }
+      }
+    }
+    // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout
+    // (the bridge's safety layer handles the missing command).
+    while (next_tick && *next_tick <= newest_tick) {
+      const std::uint64_t k = *next_tick;
+      const auto status = sync.poll(k, std::chrono::steady_clock::now());
+      if (status == runtime::SyncStatus::kWaiting) break;
+      if (status == runtime::SyncStatus::kTimedOut) {
+        if (++skipped == 1 || skipped % 1000 == 0) {
+          GROOVE_LOG_WARN("tick %llu: no input on input %zu within the timeout (%llu ticks skipped)",
+                          static_cast<unsigned long long>(k), sync.first_missing(k),
+                          static_cast<unsigned long long>(skipped));
+        }
+        next_tick = k + 1;
+        continue;
+      }
+      const HalState& hal_k = sync.get<0>();
+      const std::uint64_t tick = hal_k.tick;  // k, or newer when hal/state k itself was lost
+      const BaseState& base_k = sync.get<1>();
+      const PlannerReference& reference_k = sync.get<2>();
+      const bool usable = base_k.status != EstimatorStatus::kNotConverged && reference_k.mode != PlannerMode::kIdle;
+      if (!usable) {
+        // Joint damping until the estimator and the planner are running.
+        command = JointCommand{};
+        command.kd_Nm_s_rad.setConstant(config.idle_damping);
+        report = GrfReport{};
+        controller.reset();
+        ++idle;
+      } else if (computed % static_cast<std::uint64_t>(config.decimation) == 0 || command.tick + 1 < tick) {
+        controller.step(hal_k, base_k, reference_k, command, report);
+        ++computed;
+      } else {
+        ++computed;  // decimated tick: hold the last torques
+      }
+      command.tick = tick;
+      report.tick = tick;
+      runtime::to_msg(command, command_msg);
+      command_msg.header().stamp_ns(static_cast<std::uint64_t>(hal_k.stamp_ns));
+      command_writer.publish(command_msg);
+      runtime::to_msg(report, grf_msg);
+      grf_msg.header().stamp_ns(static_cast<std::uint64_t>(hal_k.stamp_ns));
+      grf_writer.publish(grf_msg);
+      heartbeat.set_last_tick(tick);
+      heartbeat.set_state(usable ? ProcessState::kRunning : ProcessState::kReady);
+      // A lost or rejected hal/state leaves a newer sample in the slot: continue after it.
+      next_tick = sync.tick<0>() + 1;
+    }
+  }
+  GROOVE_LOG_INFO("stopping: %llu ticks controlled, %llu idle, %llu skipped; rejected %llu hal/state, %llu reference, "
+                  "%llu base state",
+                  static_cast<unsigned long long>(computed), static_cast<unsigned long long>(idle),
+                  static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(hal_rejects.count()),
+                  static_cast<unsigned long long>(reference_rejects.count()),
+                  static_cast<unsigned long long>(base_rejects.count()));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return groove::runtime::run_main(
+      "groove-wbc", argc, argv, "groove-wbc --config FILE [--state-source estimator|ground-truth] [options]",
+      {{"state-source", groove::runtime::OptionKind::kValue,
+        "base state from 'estimator' (default) or 'ground-truth' (sim/ground_truth, simulation only)"}},
+      wbc_main);
+}
