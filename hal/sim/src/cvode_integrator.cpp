@@ -9,11 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Core>
+#include <Eigen/LU>
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <cvode/cvode_ls.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -44,6 +47,15 @@ void CvodeConfig::validate(int state_size) const {
   if (max_steps < 1) fail("max_steps = " + std::to_string(max_steps) + ": must be >= 1");
   if (!(max_step_s >= 0.0) || !std::isfinite(max_step_s)) {
     fail("max_step_s = " + std::to_string(max_step_s) + ": must be finite and >= 0 (0: no limit)");
+  }
+  if (jacobian_max_age_steps < 0) {
+    fail("jacobian_max_age_steps = " + std::to_string(jacobian_max_age_steps) + ": must be >= 0");
+  }
+  if (lsetup_max_age_steps < 0) {
+    fail("lsetup_max_age_steps = " + std::to_string(lsetup_max_age_steps) + ": must be >= 0");
+  }
+  if (!(lsetup_max_gamma_change >= 0.0) || !std::isfinite(lsetup_max_gamma_change)) {
+    fail("lsetup_max_gamma_change = " + std::to_string(lsetup_max_gamma_change) + ": must be finite and >= 0");
   }
   const int order_cap = method == Method::kBdf ? 5 : 12;
   if (max_order < 0 || max_order > order_cap) {
@@ -97,7 +109,9 @@ struct CvodeIntegrator::Impl {
   N_Vector abs_tols = nullptr;
   N_Vector error_weights = nullptr;  // scratch for the finite-difference Jacobian
   SUNMatrix jacobian = nullptr;
-  SUNLinearSolver linear_solver = nullptr;
+  SUNLinearSolver linear_solver = nullptr;  // dense LU by Eigen (lu_setup / lu_solve below)
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd lu_rhs;
   SUNNonlinearSolver nonlinear_solver = nullptr;
   void* cvode = nullptr;
   double t = 0.0;
@@ -114,7 +128,7 @@ struct CvodeIntegrator::Impl {
 
   ~Impl() {
     if (cvode != nullptr) CVodeFree(&cvode);
-    if (linear_solver != nullptr) SUNLinSolFree(linear_solver);
+    if (linear_solver != nullptr) SUNLinSolFreeEmpty(linear_solver);
     if (jacobian != nullptr) SUNMatDestroy(jacobian);
     if (nonlinear_solver != nullptr) SUNNonlinSolFree(nonlinear_solver);
     if (abs_tols != nullptr) N_VDestroy(abs_tols);
@@ -174,6 +188,37 @@ struct CvodeIntegrator::Impl {
       for (int i = 0; i < self->n; ++i) column[i] = (f_perturbed[i] - f_data[i]) / increment;
     }
     return 0;
+  }
+
+  // The Newton iteration's linear solver: Eigen's partial-pivoting LU on SUNDIALS' dense matrix
+  // (column-major, as Eigen's default). It replaces SUNLinSol_Dense, whose unblocked scalar
+  // factorisation and back-substitution dominated the cost of a step on the 45–61 states of
+  // the robot plant. Factorisation and solve are allocation-free (sized at construction).
+  static int lu_setup(SUNLinearSolver solver, SUNMatrix A) {
+    auto* self = static_cast<Impl*>(solver->content);
+    self->lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(A), self->n, self->n));
+    const auto pivots = self->lu.matrixLU().diagonal().array();
+    // > 0: recoverable, CVODE retries with a fresh Jacobian or a smaller step.
+    return (pivots.isFinite() && pivots != 0.0).all() ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  }
+
+  static int lu_solve(SUNLinearSolver solver, SUNMatrix /*A*/, N_Vector x, N_Vector b, sunrealtype /*tol*/) {
+    auto* self = static_cast<Impl*>(solver->content);
+    self->lu_rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), self->n);
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), self->n) = self->lu.solve(self->lu_rhs);
+    return SUNLS_SUCCESS;
+  }
+
+  SUNLinearSolver make_lu_solver() {
+    SUNLinearSolver solver = check_ptr(SUNLinSolNewEmpty(context), "SUNLinSolNewEmpty");
+    solver->content = this;
+    solver->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    solver->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    solver->ops->setup = &Impl::lu_setup;
+    solver->ops->solve = &Impl::lu_solve;
+    lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
+    lu_rhs = Eigen::VectorXd::Zero(n);
+    return solver;
   }
 
   static void on_error(int code, const char* module, const char* function, char* msg,
@@ -282,10 +327,19 @@ CvodeIntegrator::CvodeIntegrator(ContinuousSystem& system, const CvodeConfig& co
   if (config.max_order > 0) check(CVodeSetMaxOrd(m.cvode, config.max_order), "CVodeSetMaxOrd");
   if (config.iteration == CvodeConfig::Iteration::kNewtonDense) {
     m.jacobian = check_ptr(SUNDenseMatrix(m.n, m.n, m.context), "SUNDenseMatrix");
-    m.linear_solver = check_ptr(SUNLinSol_Dense(m.y, m.jacobian, m.context), "SUNLinSol_Dense");
+    m.linear_solver = m.make_lu_solver();
     check(CVodeSetLinearSolver(m.cvode, m.linear_solver, m.jacobian), "CVodeSetLinearSolver");
     m.error_weights = check_ptr(N_VNew_Serial(m.n, m.context), "N_VNew_Serial");
     check(CVodeSetJacFn(m.cvode, &Impl::finite_difference_jacobian), "CVodeSetJacFn");
+    if (config.jacobian_max_age_steps > 0) {
+      check(CVodeSetJacEvalFrequency(m.cvode, config.jacobian_max_age_steps), "CVodeSetJacEvalFrequency");
+    }
+    if (config.lsetup_max_gamma_change > 0.0) {
+      check(CVodeSetDeltaGammaMaxLSetup(m.cvode, config.lsetup_max_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
+    }
+    if (config.lsetup_max_age_steps > 0) {
+      check(CVodeSetLSetupFrequency(m.cvode, config.lsetup_max_age_steps), "CVodeSetLSetupFrequency");
+    }
   } else {
     m.nonlinear_solver =
         check_ptr(SUNNonlinSol_FixedPoint(m.y, 0, m.context), "SUNNonlinSol_FixedPoint");

@@ -57,7 +57,7 @@ IntegratorStatus Rk4Integrator::advance_to(double t_next, std::span<const double
   std::copy(u.begin(), u.end(), u_.begin());
   if (t_next == t_) return IntegratorStatus::kOk;
   const double span = t_next - t_;
-  const double steps = std::max(1.0, std::ceil(span / step_s_ * (1.0 - 1e-12)));
+  const double steps = std::max(1.0, std::ceil(span / step_s_ * (1.0 - 1e-9)));
   const double h = span / steps;
   const std::size_t n = x_.size();
   const double t_start = t_;

@@ -12,145 +12,54 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_reader.hpp"
+
 namespace groove::sim {
 
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// Walks one file, keeping the key path for error messages.
-class Reader {
- public:
-  explicit Reader(std::string_view source) : source_(source) {}
+using Reader = detail::YamlReader;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
-                         const std::string& what) const {
-    std::ostringstream msg;
-    msg << source_;
-    if (node.IsDefined() && node.Mark().line >= 0) msg << ":" << node.Mark().line + 1;
-    msg << ": " << path << ": " << what;
-    throw std::runtime_error(msg.str());
-  }
+double mu(const Reader& r, const YAML::Node& map, const std::string& path, const char* key = "mu") {
+  return r.in_range(map, path, key, 0.0, true, std::numeric_limits<double>::max(), true);
+}
 
-  static std::string value_text(const YAML::Node& node) {
-    if (node.IsScalar()) return "'" + node.Scalar() + "'";
-    YAML::Emitter out;
-    out << YAML::Flow << node;
-    return out.c_str();
-  }
-
-  void require_map(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsMap()) fail(node, path, "expected a map, got " + value_text(node));
-  }
-
-  void reject_unknown_keys(const YAML::Node& map, const std::string& path,
-                           std::initializer_list<std::string_view> allowed) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      bool known = false;
-      for (std::string_view a : allowed) known = known || key == a;
-      if (!known) fail(kv.first, path + "." + key, "unknown key");
+Eigen::AlignedBox3d bounds(const Reader& r, const YAML::Node& map, const std::string& path) {
+  Eigen::AlignedBox3d box = Surface::unbounded();
+  const YAML::Node node = map["bounds"];
+  if (!node.IsDefined()) return box;
+  const std::string bpath = path + ".bounds";
+  r.require_map(node, bpath);
+  r.reject_unknown_keys(node, bpath, {"x", "y", "z"});
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const YAML::Node range = node[axes[a]];
+    if (!range.IsDefined()) continue;
+    const std::string rpath = bpath + "." + axes[a];
+    if (!range.IsSequence() || range.size() != 2) {
+      r.fail(range, rpath, "value " + Reader::value_text(range) + " must be a list [min, max]");
     }
+    const double lo = r.number_of(range[0], rpath + "[0]");
+    const double hi = r.number_of(range[1], rpath + "[1]");
+    if (!(lo <= hi)) r.fail(range, rpath, "value " + Reader::value_text(range) + " has min > max");
+    box.min()[a] = lo;
+    box.max()[a] = hi;
   }
+  return box;
+}
 
-  double number(const YAML::Node& map, const std::string& path, const char* key) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined()) fail(map, path + "." + key, "missing required key");
-    return number_of(node, path + "." + key);
+std::string surface_name(const Reader& r, const YAML::Node& map, const std::string& type, std::size_t index) {
+  const YAML::Node node = map["name"];
+  if (!node.IsDefined()) return type + "_" + std::to_string(index);
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    r.fail(node, "surfaces[" + std::to_string(index) + "].name",
+           "value " + Reader::value_text(node) + " must be a non-empty string");
   }
+  return node.Scalar();
+}
 
-  double number_or(const YAML::Node& map, const std::string& path, const char* key,
-                   double fallback) const {
-    const YAML::Node node = map[key];
-    return node.IsDefined() ? number_of(node, path + "." + key) : fallback;
-  }
-
-  double number_of(const YAML::Node& node, const std::string& path) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-      fail(node, path, "value " + value_text(node) + " is not a number");
-    }
-    if (!std::isfinite(value)) fail(node, path, "value " + value_text(node) + " must be finite");
-    return value;
-  }
-
-  double in_range(const YAML::Node& map, const std::string& path, const char* key, double lo,
-                  bool lo_inclusive, double hi, bool hi_inclusive,
-                  std::optional<double> fallback = std::nullopt) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined() && fallback) return *fallback;
-    const double v = number(map, path, key);
-    const bool ok = (lo_inclusive ? v >= lo : v > lo) && (hi_inclusive ? v <= hi : v < hi);
-    if (!ok) {
-      std::ostringstream range;
-      if (hi == std::numeric_limits<double>::max()) {
-        range << (lo_inclusive ? ">= " : "> ") << lo;
-      } else {
-        range << "in " << (lo_inclusive ? "[" : "(") << lo << ", " << hi << (hi_inclusive ? "]" : ")");
-      }
-      fail(node, path + "." + key, "value " + value_text(node) + " must be " + range.str());
-    }
-    return v;
-  }
-
-  double mu(const YAML::Node& map, const std::string& path, const char* key = "mu") const {
-    return in_range(map, path, key, 0.0, true, std::numeric_limits<double>::max(), true);
-  }
-
-  Eigen::Vector3d vector3(const YAML::Node& map, const std::string& path, const char* key,
-                          std::optional<Eigen::Vector3d> fallback = std::nullopt) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined()) {
-      if (fallback) return *fallback;
-      fail(map, path + "." + key, "missing required key");
-    }
-    if (!node.IsSequence() || node.size() != 3) {
-      fail(node, path + "." + key, "value " + value_text(node) + " must be a list [x, y, z]");
-    }
-    Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i) {
-      v[static_cast<int>(i)] = number_of(node[i], path + "." + key + "[" + std::to_string(i) + "]");
-    }
-    return v;
-  }
-
-  Eigen::AlignedBox3d bounds(const YAML::Node& map, const std::string& path) const {
-    Eigen::AlignedBox3d box = Surface::unbounded();
-    const YAML::Node node = map["bounds"];
-    if (!node.IsDefined()) return box;
-    const std::string bpath = path + ".bounds";
-    require_map(node, bpath);
-    reject_unknown_keys(node, bpath, {"x", "y", "z"});
-    const char* axes[] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a) {
-      const YAML::Node range = node[axes[a]];
-      if (!range.IsDefined()) continue;
-      const std::string rpath = bpath + "." + axes[a];
-      if (!range.IsSequence() || range.size() != 2) {
-        fail(range, rpath, "value " + value_text(range) + " must be a list [min, max]");
-      }
-      const double lo = number_of(range[0], rpath + "[0]");
-      const double hi = number_of(range[1], rpath + "[1]");
-      if (!(lo <= hi)) fail(range, rpath, "value " + value_text(range) + " has min > max");
-      box.min()[a] = lo;
-      box.max()[a] = hi;
-    }
-    return box;
-  }
-
-  std::string name(const YAML::Node& map, const std::string& type, std::size_t index) const {
-    const YAML::Node node = map["name"];
-    if (!node.IsDefined()) return type + "_" + std::to_string(index);
-    if (!node.IsScalar() || node.Scalar().empty()) {
-      fail(node, "surfaces[" + std::to_string(index) + "].name",
-           "value " + value_text(node) + " must be a non-empty string");
-    }
-    return node.Scalar();
-  }
-
- private:
-  std::string source_;
-};
 
 void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
                      std::vector<Surface>& out, std::vector<std::string>& origin) {
@@ -159,13 +68,13 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
   const YAML::Node type_node = item["type"];
   if (!type_node.IsDefined()) r.fail(item, path + ".type", "missing required key");
   const std::string type = type_node.IsScalar() ? type_node.Scalar() : "";
-  const std::string name = r.name(item, type, index);
+  const std::string name = surface_name(r, item, type, index);
   const std::size_t first = out.size();
 
   if (type == "flat") {
     r.reject_unknown_keys(item, path, {"type", "name", "height", "mu", "bounds"});
-    out.push_back(make_flat(name, r.number_or(item, path, "height", 0.0), r.mu(item, path),
-                            r.bounds(item, path)));
+    out.push_back(make_flat(name, r.number_or(item, path, "height", 0.0), mu(r, item, path),
+                            bounds(r, item, path)));
   } else if (type == "incline") {
     r.reject_unknown_keys(item, path,
                           {"type", "name", "angle_deg", "uphill_azimuth_deg", "point", "mu", "bounds"});
@@ -173,7 +82,7 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
     const double azimuth = r.number_or(item, path, "uphill_azimuth_deg", 0.0);
     out.push_back(make_incline(name, angle * kDegToRad, azimuth * kDegToRad,
                                r.vector3(item, path, "point", Eigen::Vector3d::Zero()),
-                               r.mu(item, path), r.bounds(item, path)));
+                               mu(r, item, path), bounds(r, item, path)));
   } else if (type == "plane") {
     r.reject_unknown_keys(item, path, {"type", "name", "point", "normal", "mu", "bounds"});
     const Eigen::Vector3d normal = r.vector3(item, path, "normal");
@@ -181,8 +90,8 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
       r.fail(item["normal"], path + ".normal", "value " + Reader::value_text(item["normal"]) +
                                                    " must be a non-zero vector");
     }
-    out.push_back(Surface::plane(name, r.vector3(item, path, "point"), normal, r.mu(item, path),
-                                 r.bounds(item, path)));
+    out.push_back(Surface::plane(name, r.vector3(item, path, "point"), normal, mu(r, item, path),
+                                 bounds(r, item, path)));
   } else if (type == "vgroove") {
     r.reject_unknown_keys(item, path,
                           {"type", "name", "length", "start_x", "centre_y", "bottom_height",
@@ -196,7 +105,7 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
     g.bottom_width_m =
         r.in_range(item, path, "bottom_width", 0.0, true, std::numeric_limits<double>::max(), true);
     if (g.bottom_width_m > 0.0) {
-      g.bottom_mu = r.mu(item, path, "bottom_mu");
+      g.bottom_mu = mu(r, item, path, "bottom_mu");
     } else if (item["bottom_mu"].IsDefined()) {
       r.fail(item["bottom_mu"], path + ".bottom_mu", "given but bottom_width is 0 (no bottom)");
     }
@@ -210,7 +119,7 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
       r.reject_unknown_keys(wall, wpath, {"angle_deg", "mu"});
       VGrooveSpec::Wall& w = std::string_view(side) == "left_wall" ? g.left : g.right;
       w.angle_rad = r.in_range(wall, wpath, "angle_deg", 0.0, false, 90.0, false) * kDegToRad;
-      w.mu = r.mu(wall, wpath);
+      w.mu = mu(r, wall, wpath);
     }
     for (Surface& s : make_vgroove(g)) out.push_back(std::move(s));
   } else {

@@ -7,6 +7,8 @@ groove_add_unit_test(sim_test
     actuator_model_test.cpp
   DEPS groove::sim groove::test_support)
 
-groove_add_benchmark(sim_contact_bench
-  SOURCES contact_integration_bench.cpp
-  DEPS groove::sim)
+# The simulated HyQ with the shipped settings (deploy/config/bridge.yaml): physics, driver and the
+# bridge's status report.
+groove_add_unit_test(sim_plant_test
+  SOURCES plant_physics_test.cpp sim_driver_test.cpp bridge_status_test.cpp
+  DEPS groove::sim groove::bridge groove::test_support)

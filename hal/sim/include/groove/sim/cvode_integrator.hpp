@@ -43,6 +43,15 @@ struct CvodeConfig {
   long max_steps = 100000;          // per advance_to()
   double max_step_s = 0.0;          // 0: no limit
   int max_order = 0;                // 0: the method's maximum (BDF 5, Adams 12)
+  // Newton iteration only: the most steps between Jacobian evaluations (CVodeSetJacEvalFrequency)
+  // and between linear-solver setups (CVodeSetLSetupFrequency); 0 keeps CVODE's 51 and 20.
+  // CVODE re-evaluates earlier when the Newton iteration fails to converge.
+  long jacobian_max_age_steps = 0;
+  long lsetup_max_age_steps = 0;
+  // Newton iteration only: the relative change of γ = h β₀ (step size times the method's
+  // coefficient) beyond which the iteration matrix I − γJ is re-formed and re-factored
+  // (CVodeSetDeltaGammaMaxLSetup); 0 keeps CVODE's 0.3.
+  double lsetup_max_gamma_change = 0.0;
   bool restart_on_input_change = true;
 
   // Throws std::invalid_argument naming the field and value.

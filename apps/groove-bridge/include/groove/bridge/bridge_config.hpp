@@ -1,0 +1,67 @@
+#pragma once
+// The parameters of groove-bridge, loaded and validated from its parameter file
+// (deploy/config/bridge.yaml) and the robot's safety file it names (hal/hyq/safety.yaml), with
+// the robot's limits taken from its URDF. Used by the bridge executable and by the tests and
+// benchmarks that simulate the robot with the shipped settings.
+//
+// bridge.yaml (paths relative to the file):
+//   robot.urdf, robot.joint_map, robot.safety     files
+//   bridge.rate_hz                 HAL rate, Hz (the paper's low-level loop ran at 800 Hz)
+//   bridge.lockstep_timeout_s      lockstep: longest wait for the wbc/command of a tick while a
+//                                  wbc/command writer is matched
+//   bridge.status_rate_hz          hal/status publication rate
+//   bridge.start                   resting | standing
+//   sim.*                          the simulated plant (see deploy/config/bridge.yaml)
+// safety.yaml: safety.* (damping, watchdog timeout, soft limits, gain bounds); torque, position
+// and velocity limits come from the URDF (<limit effort lower upper velocity>).
+
+#include <optional>
+#include <string>
+
+#include "groove/driver/safety_layer.hpp"
+#include "groove/model/joint_map.hpp"
+#include "groove/model/model.hpp"
+#include "groove/runtime/parameters.hpp"
+#include "groove/sim/sim_driver.hpp"
+
+namespace groove::bridge {
+
+enum class StartPose { kResting, kStanding };
+// "resting" / "standing"; throws std::invalid_argument otherwise.
+StartPose parse_start_pose(const std::string& text);
+const char* to_string(StartPose pose);
+
+struct BridgeConfig {
+  double rate_hz = 0.0;
+  double lockstep_timeout_s = 0.0;
+  double status_rate_hz = 0.0;
+  StartPose start = StartPose::kStanding;
+  driver::SafetyConfig safety;
+  double watchdog_timeout_s = 0.0;
+  sim::SimConfig sim;                 // initial_pose is the one `start` selects
+  JointVector standing_q_rad{JointVector::Zero()};
+  JointVector resting_q_rad{JointVector::Zero()};
+};
+
+struct LoadedBridge {
+  model::Model model;
+  model::JointMapSpec joint_map;
+  BridgeConfig config;
+  std::string description;            // every value read, for the start-up log
+};
+
+struct BridgeOverrides {
+  std::optional<StartPose> start;     // instead of bridge.start
+  std::optional<double> rate_hz;      // instead of bridge.rate_hz
+};
+
+// Reads everything, then rejects keys nobody read (typos) in both files. Throws
+// runtime::ParameterError / std::runtime_error / std::invalid_argument naming file, key and value.
+LoadedBridge load_bridge(const runtime::Parameters& parameters, const BridgeOverrides& overrides = {});
+
+// The standard way to open the shipped configuration (tests, benchmarks): load_bridge on
+// `path` with "key=value" overrides applied.
+LoadedBridge load_bridge_file(const std::string& path, const std::vector<std::string>& sets = {},
+                              const BridgeOverrides& overrides = {});
+
+}  // namespace groove::bridge

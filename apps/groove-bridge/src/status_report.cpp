@@ -1,0 +1,121 @@
+#include "groove/bridge/status_report.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+namespace groove::bridge {
+
+namespace {
+
+void copy_text(std::string_view text, char* out, std::size_t capacity) {
+  const std::size_t n = std::min(text.size(), capacity - 1);
+  std::memcpy(out, text.data(), n);
+  out[n] = '\0';
+}
+
+}  // namespace
+
+const char* to_string(HalMode mode) {
+  switch (mode) {
+    case HalMode::kIdle: return "idle";
+    case HalMode::kActive: return "active";
+    case HalMode::kDamping: return "damping";
+    case HalMode::kEStop: return "e-stop";
+    case HalMode::kFault: return "fault";
+  }
+  return "?";
+}
+
+const char* to_string(ModeRequest request) {
+  switch (request) {
+    case ModeRequest::kActivate: return "activate";
+    case ModeRequest::kDamping: return "damping";
+    case ModeRequest::kEStop: return "estop";
+    case ModeRequest::kReset: return "reset";
+  }
+  return "?";
+}
+
+void StatusReporter::set_event(const char* format, ...) noexcept {
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(status_.last_event.data(), status_.last_event.size(), format, args);
+  va_end(args);
+}
+
+void StatusReporter::on_mode_request(ModeRequest request, std::string_view requester, std::string_view reason) noexcept {
+  has_request_ = true;
+  request_ = request;
+  copy_text(requester, requester_, sizeof requester_);
+  copy_text(reason, reason_, sizeof reason_);
+}
+
+void StatusReporter::on_conversion_reject(std::uint64_t command_tick, std::string_view field,
+                                          std::string_view problem) noexcept {
+  ++conversion_rejects_;
+  set_event("wbc/command tick %llu rejected: %.*s is %.*s", static_cast<unsigned long long>(command_tick),
+            static_cast<int>(field.size()), field.data(), static_cast<int>(problem.size()), problem.data());
+}
+
+void StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand* command) noexcept {
+  const HalStatus& s = out.status;
+  if (command != nullptr) {
+    if (s.rejected_commands != last_safety_rejects_) {
+      const std::string_view why = driver::to_string(out.last_rejection);
+      set_event("wbc/command tick %llu rejected by the safety layer: %.*s",
+                static_cast<unsigned long long>(command->tick), static_cast<int>(why.size()), why.data());
+    } else {
+      has_accepted_ = true;
+      last_accepted_tick_ = command->tick;
+    }
+  }
+  last_safety_rejects_ = s.rejected_commands;
+  if (s.mode != last_mode_) {
+    if (s.watchdog_trips != last_watchdog_trips_) {
+      if (has_accepted_) {
+        set_event("%s -> %s: watchdog at tick %llu, last command tick %llu, limit %u",
+                  to_string(last_mode_), to_string(s.mode), static_cast<unsigned long long>(s.tick),
+                  static_cast<unsigned long long>(last_accepted_tick_), watchdog_ticks_);
+      } else {
+        set_event("%s -> %s: watchdog at tick %llu, no command since activation, limit %u",
+                  to_string(last_mode_), to_string(s.mode), static_cast<unsigned long long>(s.tick), watchdog_ticks_);
+      }
+    } else if (has_request_) {
+      set_event("%s -> %s: %s by %s (%s)", to_string(last_mode_), to_string(s.mode), to_string(request_),
+                requester_, reason_);
+    } else {
+      set_event("%s -> %s at tick %llu: driver fault or invalid state", to_string(last_mode_),
+                to_string(s.mode), static_cast<unsigned long long>(s.tick));
+    }
+  }
+  last_mode_ = s.mode;
+  last_watchdog_trips_ = s.watchdog_trips;
+  has_request_ = false;
+}
+
+void StatusReporter::on_period(double period_s) noexcept {
+  period_sum_s_ += period_s;
+  period_max_s_ = std::max(period_max_s_, period_s);
+  ++periods_;
+}
+
+const HalStatus& StatusReporter::report(const driver::SafetyOutput& out) noexcept {
+  const HalStatus& s = out.status;
+  status_.tick = s.tick;
+  status_.mode = s.mode;
+  status_.watchdog_trips = s.watchdog_trips;
+  status_.rejected_commands = s.rejected_commands + conversion_rejects_;
+  status_.clamped_commands = s.clamped_commands;
+  status_.soft_limit_events = s.soft_limit_events;
+  status_.period_mean_s = periods_ > 0 ? period_sum_s_ / periods_ : 0.0;
+  status_.period_max_s = period_max_s_;
+  status_.overruns = overruns_;
+  period_sum_s_ = 0.0;
+  period_max_s_ = 0.0;
+  periods_ = 0;
+  return status_;
+}
+
+}  // namespace groove::bridge

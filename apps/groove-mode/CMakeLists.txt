@@ -1,0 +1,1 @@
+groove_add_executable(groove-mode SOURCES main.cpp DEPS groove::runtime)
