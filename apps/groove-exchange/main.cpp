@@ -24,6 +24,7 @@ using namespace std::chrono_literals;
 
 struct ExchangeConfig {
   std::int64_t messages = 0;
+  int subscribers = 1;  // readers each writer waits for before tick 0 (a recorder makes it 2)
   std::chrono::nanoseconds reply_timeout{};
   std::chrono::nanoseconds discovery_timeout{};
 };
@@ -31,6 +32,7 @@ struct ExchangeConfig {
 ExchangeConfig load_config(const runtime::Parameters& parameters) {
   ExchangeConfig config;
   config.messages = parameters.get_int("exchange.messages", 1, 10'000'000);
+  config.subscribers = static_cast<int>(parameters.get_int("exchange.subscribers", 1, 1, 16));
   config.reply_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(parameters.get_double("exchange.reply_timeout_s", {1e-3, 600.0})));
   config.discovery_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -40,8 +42,9 @@ ExchangeConfig load_config(const runtime::Parameters& parameters) {
 }
 
 template <class Writer, class Reader>
-void wait_for_peer(Writer& writer, Reader& reader, std::chrono::nanoseconds timeout) {
-  if (!writer.wait_for_subscribers(1, timeout) || !reader.wait_for_publishers(1, timeout)) {
+void wait_for_peer(Writer& writer, Reader& reader, const ExchangeConfig& config) {
+  const auto timeout = config.discovery_timeout;
+  if (!writer.wait_for_subscribers(config.subscribers, timeout) || !reader.wait_for_publishers(1, timeout)) {
     throw std::runtime_error("no peer discovered within the discovery timeout");
   }
 }
@@ -64,7 +67,7 @@ int run_state_side(runtime::Participant& participant, runtime::HeartbeatPublishe
   runtime::Publisher<msg::HalState> states(participant, runtime::topics::kHalState);
   runtime::Subscriber<msg::WbcCommand> commands(participant, runtime::topics::kWbcCommand);
   heartbeat.set_state(ProcessState::kReady);
-  wait_for_peer(states, commands, config.discovery_timeout);
+  wait_for_peer(states, commands, config);
   heartbeat.set_state(ProcessState::kRunning);
 
   std::vector<double> round_trip_us;
@@ -107,7 +110,7 @@ int run_command_side(runtime::Participant& participant, runtime::HeartbeatPublis
   runtime::Publisher<msg::WbcCommand> commands(participant, runtime::topics::kWbcCommand);
   runtime::Subscriber<msg::HalState> states(participant, runtime::topics::kHalState);
   heartbeat.set_state(ProcessState::kReady);
-  wait_for_peer(commands, states, config.discovery_timeout);
+  wait_for_peer(commands, states, config);
   heartbeat.set_state(ProcessState::kRunning);
 
   msg::HalState state;

@@ -7,7 +7,8 @@ function(groove_exchange_test transport domain)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_exchange.sh $<TARGET_FILE:groove-exchange>
             ${GROOVE_SOURCE_ROOT}/deploy/config/exchange.yaml groove_${transport} ${domain}
     WORKING_DIRECTORY ${work_dir})
-  set_tests_properties(exchange_${transport} PROPERTIES LABELS multiprocess TIMEOUT 180)
+  # Alone: its check that a clean stop leaves no /dev/shm segment counts every process's segments.
+  set_tests_properties(exchange_${transport} PROPERTIES LABELS multiprocess TIMEOUT 180 RUN_SERIAL TRUE)
 endfunction()
 groove_exchange_test(shm 11)
 groove_exchange_test(udp_loopback 12)
