@@ -126,6 +126,17 @@ int bridge_main(const runtime::CommandLine& command_line) {
   heartbeat.set_state(ProcessState::kReady);
   GROOVE_LOG_INFO("running%s", duration_s > 0.0 ? " for a fixed duration" : " until SIGINT");
 
+  if (clock == ClockMode::kLockstep && config.lockstep_start_wait_s > 0.0) {
+    const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(config.lockstep_start_wait_s));
+    if (command_reader.wait_for_publishers(1, wait) && state_writer.wait_for_subscribers(1, wait)) {
+      // The controller's readers and writers are announced together; give the reverse match a moment.
+      runtime::sleep_unless_shutdown(std::chrono::milliseconds(200));
+      GROOVE_LOG_INFO("lockstep: controller matched, starting at tick 0");
+    } else {
+      GROOVE_LOG_WARN("lockstep: no controller within %.1f s: running on without one", config.lockstep_start_wait_s);
+    }
+  }
   const std::int64_t wall_start_ns = monotonic_ns();
   std::int64_t deadline_ns = wall_start_ns;
   std::int64_t previous_start_ns = wall_start_ns;

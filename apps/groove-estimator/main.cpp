@@ -81,7 +81,13 @@ int estimator_main(const runtime::CommandLine& command_line) {
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
-    hal_reader.wait(20ms);
+    // Sleep on the reader that holds the pending tick back (see groove-wbc).
+    const bool schedule_missing = next_tick && *next_tick <= newest_tick && sync.first_missing(*next_tick) == 1;
+    if (schedule_missing) {
+      reference_reader.wait(20ms);
+    } else {
+      hal_reader.wait(20ms);
+    }
     while (hal_reader.take(hal_msg)) {
       const auto result = runtime::from_msg(hal_msg, hal);
       if (!result.ok()) {

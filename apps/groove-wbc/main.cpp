@@ -114,7 +114,18 @@ int wbc_main(const runtime::CommandLine& command_line) {
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
-    hal_reader.wait(20ms);
+    // Sleep on the reader that holds the pending tick back, so the tick goes out as soon as its
+    // last input arrives (in lockstep the whole robot waits for this process).
+    const std::size_t missing = next_tick && *next_tick <= newest_tick ? sync.first_missing(*next_tick) : 0;
+    if (missing == 1 && estimate_reader) {
+      estimate_reader->wait(20ms);
+    } else if (missing == 1) {
+      truth_reader->wait(20ms);
+    } else if (missing == 2) {
+      reference_reader.wait(20ms);
+    } else {
+      hal_reader.wait(20ms);
+    }
     while (hal_reader.take(hal_msg)) {
       const auto result = runtime::from_msg(hal_msg, hal);
       if (!result.ok()) {

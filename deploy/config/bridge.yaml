@@ -6,6 +6,7 @@ robot:
 bridge:
   rate_hz: 1000.0               # HAL rate (--rate); the paper's low-level loop ran at 800 Hz
   lockstep_timeout_s: 0.5       # lockstep: longest wait for the wbc/command of a tick (writer matched)
+  lockstep_start_wait_s: 30.0   # lockstep: wait for a controller (wbc/command writer) before tick 0
   status_rate_hz: 50.0          # hal/status publication rate
   start: standing               # resting | standing (--start)
 

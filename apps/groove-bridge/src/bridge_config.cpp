@@ -125,6 +125,7 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
     c.rate_hz = *overrides.rate_hz;
   }
   c.lockstep_timeout_s = p.get_double("bridge.lockstep_timeout_s", {1e-4, 60.0});
+  c.lockstep_start_wait_s = p.get_double("bridge.lockstep_start_wait_s", {0.0, 600.0});
   c.status_rate_hz = p.get_double("bridge.status_rate_hz", {0.1, 1000.0});
   c.start = parse_start_pose(p.get_choice("bridge.start", {"resting", "standing"}));
   if (overrides.start) c.start = *overrides.start;

@@ -7,6 +7,9 @@
 // bridge.yaml (paths relative to the file):
 //   robot.urdf, robot.joint_map, robot.safety     files
 //   bridge.rate_hz                 HAL rate, Hz (the paper's low-level loop ran at 800 Hz)
+//   bridge.lockstep_start_wait_s  lockstep: before tick 0, wait up to this long until a wbc/command
+//                                 writer and a hal/state reader are matched (0: start at once), so a
+//                                 run does not depend on the order its processes were started in
 //   bridge.lockstep_timeout_s      lockstep: longest wait for the wbc/command of a tick while a
 //                                  wbc/command writer is matched
 //   bridge.status_rate_hz          hal/status publication rate
@@ -34,6 +37,7 @@ const char* to_string(StartPose pose);
 struct BridgeConfig {
   double rate_hz = 0.0;
   double lockstep_timeout_s = 0.0;
+  double lockstep_start_wait_s = 0.0;  // lockstep: wait this long for a controller before tick 0
   double status_rate_hz = 0.0;
   StartPose start = StartPose::kStanding;
   driver::SafetyConfig safety;
