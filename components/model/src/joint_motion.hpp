@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "groove/model/model.hpp"
+#include "groove/model/sincos.hpp"
 #include "groove/model/spatial.hpp"
 
 namespace groove::model::detail {
@@ -23,8 +24,9 @@ inline void joint_placement(const Body& body, const double* q, Transform& X_PB) 
   switch (body.joint) {
     case BodyJoint::kRevolute: {
       const double angle = q[body.idx_q];
-      const double s0 = std::sin(angle);
-      const double c = std::cos(angle);
+      const SinCos sc = sincos(angle);
+      const double s0 = sc.sin;
+      const double c = sc.cos;
       const Eigen::Matrix3d& T = body.X_PJ.R;
       X_PB.p = body.X_PJ.p;
       const int code = body.axis_code;

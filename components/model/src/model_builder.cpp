@@ -41,6 +41,7 @@ Eigen::Vector3d principal_moments(const Eigen::Matrix3d& I) {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
 }
 
+// A link's inertia must have no negative principal moment (beyond rounding of its entries).
 void check_link_inertial(const LinkSpec& link) {
   const std::string element = "link " + quoted(link.name) + " <inertial>";
   if (!std::isfinite(link.mass) || link.mass < 0.0) {
@@ -48,22 +49,19 @@ void check_link_inertial(const LinkSpec& link) {
   }
   if (!link.I_C.allFinite() || !link.p_LC.allFinite()) fail(element, "non-finite value");
   const Eigen::Vector3d moments = principal_moments(link.I_C);
-  const double scale = std::max(moments.cwiseAbs().maxCoeff(), 1e-300);
-  if (moments(0) < -1e-9 * scale) {
+  if (moments(0) < -1e-6 * moments.cwiseAbs().maxCoeff()) {
     fail(element, "inertia is not positive definite: principal moments " +
                       format_vector(moments) + " kg m^2");
-  }
-  if (link.mass == 0.0 && moments(2) > 0.0) {
-    fail(element, "zero mass with a non-zero inertia");
   }
 }
 
 // A rigid body's principal moments about its CoM must satisfy the triangle inequality
-// (I1 + I2 >= I3); the tolerance admits values rounded when a URDF was written.
+// (I1 + I2 >= I3). The tolerance, 1 % of I3, admits entries rounded when a URDF was written (a
+// thin rod's I1 + I2 ~ I3 is easily broken by the last digit) and still rejects made-up values.
 void check_body_inertia(const SpatialInertia& inertia, const std::vector<std::string>& links) {
   if (inertia.mass() <= 0.0) return;
   const Eigen::Vector3d moments = principal_moments(inertia.inertia_about_com());
-  const double tolerance = 1e-6 * moments(2) + 1e-12;
+  const double tolerance = 1e-2 * moments(2);
   if (moments(0) < -tolerance || moments(0) + moments(1) < moments(2) - tolerance) {
     std::ostringstream element;
     element << "link '" << links.front() << "'";

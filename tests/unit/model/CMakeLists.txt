@@ -9,6 +9,7 @@ groove_add_unit_test(model_test
     hyq_test.cpp
     oracle_test.cpp
     properties_test.cpp
+    sincos_test.cpp
     urdf_test.cpp
   DEPS groove::model groove::test_support mujoco::mujoco tinyxml2::tinyxml2)
 # cli_test runs the executable it was built with.

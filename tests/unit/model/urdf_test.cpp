@@ -185,6 +185,10 @@ TEST(UrdfTest, RejectsNonPhysicalInertias) {
               HasSubstr("link 'b' <inertial>: mass -2"));
   EXPECT_THAT(load_error(robot(link("a") + link("b", R"(ixx="1" iyy="1" izz="3")") + joint("j", "revolute", "a", "b"))),
               AllOf(HasSubstr("link 'b'"), HasSubstr("violate I1 + I2 >= I3")));
+  // A thin rod whose rounded entries miss the triangle inequality by 1e-6 kg m^2 loads.
+  EXPECT_EQ(load_error(robot(link("a") + link("b", R"(ixx="0.000001" iyy="0.012345" izz="0.012347")") +
+                             joint("j", "revolute", "a", "b", R"(<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>)"))),
+            "");
 }
 
 TEST(UrdfTest, RejectsUnsupportedJointTypes) {

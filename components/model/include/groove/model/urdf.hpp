@@ -16,7 +16,8 @@
 // unknown), a revolute/prismatic joint without <limit lower upper effort velocity>, lower > upper,
 // a zero joint axis, a link with negative mass or an inertia with a negative principal moment, a
 // rigid body (links merged by fixed joints) whose principal moments violate the triangle
-// inequality, a movable joint that moves no inertia along its axis (singular mass matrix), a link
+// inequality by more than 1 % of the largest (rounded entries pass, made-up values do not), a
+// movable joint that moves no inertia along its axis (singular mass matrix), a link
 // with two parent joints or any other kinematic loop, more than one root link, a floating joint
 // anywhere but below the `world` root.
 
