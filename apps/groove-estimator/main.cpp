@@ -88,24 +88,13 @@ int estimator_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    while (hal_reader.take(hal_msg)) {
-      const auto result = runtime::from_msg(hal_msg, hal);
-      if (!result.ok()) {
-        hal_rejects.reject(result, hal_msg.header().tick());
-        continue;
-      }
-      sync.offer<0>(hal.tick, hal);
-      newest_tick = hal.tick;
-      if (!next_tick) next_tick = hal.tick;
-    }
-    while (reference_reader.take(reference_msg)) {
-      const auto result = runtime::from_msg(reference_msg, reference);
-      if (result.ok()) {
-        sync.offer<1>(reference.tick, reference.stance);
-      } else {
-        reference_rejects.reject(result, reference_msg.header().tick());
-      }
-    }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      sync.offer<0>(sample.tick, sample);
+      newest_tick = sample.tick;
+      if (!next_tick) next_tick = sample.tick;
+    });
+    runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
+                   [&](const PlannerReference& sample) { sync.offer<1>(sample.tick, sample.stance); });
     while (next_tick && *next_tick <= newest_tick) {
       const std::uint64_t k = *next_tick;
       const auto status = sync.poll(k, std::chrono::steady_clock::now());

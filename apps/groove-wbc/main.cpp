@@ -126,42 +126,20 @@ int wbc_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    while (hal_reader.take(hal_msg)) {
-      const auto result = runtime::from_msg(hal_msg, hal);
-      if (!result.ok()) {
-        hal_rejects.reject(result, hal_msg.header().tick());
-        continue;
-      }
-      sync.offer<0>(hal.tick, hal);
-      newest_tick = hal.tick;
-      if (!next_tick) next_tick = hal.tick;
-    }
-    while (reference_reader.take(reference_msg)) {
-      const auto result = runtime::from_msg(reference_msg, reference);
-      if (result.ok()) {
-        sync.offer<2>(reference.tick, reference);
-      } else {
-        reference_rejects.reject(result, reference_msg.header().tick());
-      }
-    }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      sync.offer<0>(sample.tick, sample);
+      newest_tick = sample.tick;
+      if (!next_tick) next_tick = sample.tick;
+    });
+    runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
+                   [&](const PlannerReference& sample) { sync.offer<2>(sample.tick, sample); });
     if (estimate_reader) {
-      while (estimate_reader->take(estimate_msg)) {
-        const auto result = runtime::from_msg(estimate_msg, base);
-        if (result.ok()) {
-          sync.offer<1>(base.tick, base);
-        } else {
-          base_rejects.reject(result, estimate_msg.header().tick());
-        }
-      }
+      runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
+                     [&](const BaseState& sample) { sync.offer<1>(sample.tick, sample); });
     } else {
-      while (truth_reader->take(truth_msg)) {
-        const auto result = runtime::from_msg(truth_msg, truth);
-        if (result.ok()) {
-          sync.offer<1>(truth.tick, base_state_from_ground_truth(truth));
-        } else {
-          base_rejects.reject(result, truth_msg.header().tick());
-        }
-      }
+      runtime::drain(*truth_reader, truth_msg, truth, base_rejects, [&](const GroundTruth& sample) {
+        sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
+      });
     }
     // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout
     // (the bridge's safety layer handles the missing command).

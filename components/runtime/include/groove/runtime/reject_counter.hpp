@@ -1,6 +1,7 @@
 #pragma once
 // Counts the input samples a shell rejected (conversions.hpp) and logs the first one and then
-// every 1000th, so a stream of bad samples is visible without flooding the log.
+// every 1000th, so a stream of bad samples is visible without flooding the log; drain() is the
+// loop every shell runs over its readers.
 
 #include <cstdint>
 
@@ -27,5 +28,19 @@ class RejectCounter {
   const char* topic_;
   std::uint64_t count_ = 0;
 };
+
+// Takes every unread sample of `reader` into `scratch`, converts it into `plain` and hands each
+// valid one to `accept(plain)`; rejected samples are counted in `rejects`. No allocation.
+template <class Reader, class Message, class Plain, class Accept>
+void drain(Reader& reader, Message& scratch, Plain& plain, RejectCounter& rejects, Accept accept) {
+  while (reader.take(scratch)) {
+    const ConversionResult result = from_msg(scratch, plain);
+    if (result.ok()) {
+      accept(plain);
+    } else {
+      rejects.reject(result, scratch.header().tick());
+    }
+  }
+}
 
 }  // namespace groove::runtime
