@@ -27,29 +27,22 @@ ClassQos class_qos(QosClass qos_class) {
 
 }  // namespace
 
-dds::DataWriterQos writer_qos(QosClass qos_class) {
+// The same policies on a writer's and a reader's QoS.
+template <class EndpointQos>
+EndpointQos with_class(EndpointQos qos, QosClass qos_class) {
   const ClassQos c = class_qos(qos_class);
-  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = c.reliability;
   qos.durability().kind = c.durability;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = c.depth;
   qos.data_sharing().off();
-  // Preallocated history: no allocation per sample once the writer exists.
+  // Preallocated history: no allocation per sample once the endpoint exists.
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
 
-dds::DataReaderQos reader_qos(QosClass qos_class) {
-  const ClassQos c = class_qos(qos_class);
-  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = c.reliability;
-  qos.durability().kind = c.durability;
-  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = c.depth;
-  qos.data_sharing().off();
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  return qos;
-}
+dds::DataWriterQos writer_qos(QosClass qos_class) { return with_class(dds::DATAWRITER_QOS_DEFAULT, qos_class); }
+
+dds::DataReaderQos reader_qos(QosClass qos_class) { return with_class(dds::DATAREADER_QOS_DEFAULT, qos_class); }
 
 }  // namespace groove::runtime
