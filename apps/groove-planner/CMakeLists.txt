@@ -1,0 +1,1 @@
+groove_add_executable(groove-planner SOURCES main.cpp DEPS groove::planning groove::runtime)

@@ -1,0 +1,278 @@
+// groove-planner: the crawl planner (components/planning/.../crawl_planner.hpp) as a process.
+// Answers every hal/state tick k with planner/reference k, computed from hal/state k, the base
+// state of tick k (estimator/state, or sim/ground_truth with --state-source ground-truth:
+// simulation only) and the latest operator/command (latched; each new sample is submitted once).
+// While idle it still publishes every tick (mode kIdle), so a lockstep chain never waits on it.
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "groove/model/urdf.hpp"
+#include "groove/planning/crawl_planner.hpp"
+#include "groove/runtime/command_line.hpp"
+#include "groove/runtime/conversions.hpp"
+#include "groove/runtime/heartbeat.hpp"
+#include "groove/runtime/log.hpp"
+#include "groove/runtime/pubsub.hpp"
+#include "groove/runtime/reject_counter.hpp"
+#include "groove/runtime/shutdown.hpp"
+#include "groove/runtime/tick_sync.hpp"
+#include "groove/sim/terrain_yaml.hpp"
+
+namespace {
+
+using namespace groove;
+using namespace std::chrono_literals;
+
+struct ShellConfig {
+  std::string urdf;
+  std::string joint_map;
+  std::string terrain_file;  // empty: the planner estimates the terrain planes
+  std::string contact_source;
+  planning::CrawlConfig planner;
+  std::chrono::nanoseconds input_timeout{};
+  double scenario_step_length_m = 0.0;
+  double scenario_yaw_rate_rad_s = 0.0;
+};
+
+ShellConfig load_config(const runtime::Parameters& p) {
+  ShellConfig c;
+  planning::CrawlConfig& g = c.planner;
+  c.urdf = p.get_existing_path("robot.urdf");
+  c.joint_map = p.get_existing_path("robot.joint_map");
+  g.rate_hz = p.get_double("planner.rate_hz", {1.0, 10000.0});
+  c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(p.get_double("planner.input_timeout_s", {1e-3, 60.0})));
+  g.max_step_length_m = p.get_double("gait.max_step_length_m", {0.01, 0.5});
+  g.max_yaw_rate_rad_s = p.get_double("gait.max_yaw_rate_rad_s", {0.0, 2.0});
+  g.step_height_m = p.get_double("gait.step_height_m", {0.01, 0.3});
+  g.swing_duration_s = p.get_double("gait.swing_duration_s", {0.1, 10.0});
+  g.shift_duration_s = p.get_double("gait.shift_duration_s", {0.1, 10.0});
+  g.stability_margin_m = p.get_double("gait.stability_margin_m", {0.0, 0.3});
+  g.foot_offset_x_m = p.get_double("gait.foot_offset_x_m", {0.05, 1.0});
+  g.foot_offset_y_m = p.get_double("gait.foot_offset_y_m", {0.05, 1.0});
+  g.follow_slope = p.get_bool("gait.follow_slope");
+  g.com_height_m = p.get_double("stand.com_height_m", {0.0, 1.0});
+  g.sit_com_height_m = p.get_double("stand.sit_com_height_m", {0.05, 1.0});
+  g.stand_up_duration_s = p.get_double("stand.stand_up_duration_s", {0.1, 60.0});
+  g.sit_down_duration_s = p.get_double("stand.sit_down_duration_s", {0.1, 60.0});
+  c.contact_source = p.get_choice("touch_down.contact_source", {"auto", "probability", "joint_torque"});
+  g.contact_probability_threshold = p.get_double("touch_down.contact_probability_threshold", {0.01, 1.0});
+  g.contact_force_threshold_N = p.get_double("touch_down.contact_force_threshold_N", {1.0, 1000.0});
+  g.early_contact_fraction = p.get_double("touch_down.early_contact_fraction", {0.0, 0.99});
+  g.search_depth_m = p.get_double("touch_down.search_depth_m", {0.0, 0.3});
+  g.search_speed_m_s = p.get_double("touch_down.search_speed_m_s", {0.005, 1.0});
+  if (const std::string file = p.get_string("terrain.file"); !file.empty()) {
+    c.terrain_file = p.get_existing_path("terrain.file");
+  }
+  g.mu = p.get_double("terrain.mu", {0.01, 2.0});
+  g.plane_window = static_cast<int>(p.get_int("terrain.plane_window", 3, planning::SidePlaneEstimator::kMaxWindow));
+  g.plane_min_spread_m = p.get_double("terrain.plane_min_spread_m", {1e-4, 0.5});
+  g.lateral_probe_m = p.get_double("terrain.lateral_probe_m", {0.0, 0.15});
+  g.prior_force_threshold_N = p.get_double("terrain.prior_force_threshold_N", {1.0, 1e4});
+  c.scenario_step_length_m = p.get_double("scenario.step_length_m", {0.0, 0.5});
+  c.scenario_yaw_rate_rad_s = p.get_double("scenario.yaw_rate_rad_s", {-2.0, 2.0});
+  g.stop_after_distance_m = p.get_double("scenario.distance_m", {0.0, 1000.0});
+  p.require_all_used();
+  return c;
+}
+
+const char* action_name(OperatorAction action) {
+  switch (action) {
+    case OperatorAction::kStand: return "stand";
+    case OperatorAction::kCrawl: return "crawl";
+    case OperatorAction::kStop: return "stop";
+    case OperatorAction::kSitDown: return "sit down";
+  }
+  return "unknown";
+}
+
+void submit(planning::CrawlPlanner& planner, const OperatorCommand& command, const char* origin) {
+  const planning::CommandStatus status = planner.submit(command);
+  const auto level =
+      status == planning::CommandStatus::kRejected ? runtime::LogLevel::kWarn : runtime::LogLevel::kInfo;
+  runtime::log(level, "%s command '%s' (step %.3f m, speed %.3f m/s, yaw rate %.3f rad/s): %s in mode %s", origin,
+               action_name(command.action), command.step_length_m, command.forward_speed_m_s, command.yaw_rate_rad_s,
+               planning::to_string(status), planning::to_string(planner.mode()));
+}
+
+int planner_main(const runtime::CommandLine& command_line) {
+  const auto source = command_line.value("state-source").value_or("estimator");
+  if (source != "estimator" && source != "ground-truth") {
+    throw runtime::UsageError("--state-source must be 'estimator' or 'ground-truth'");
+  }
+  const auto auto_start = command_line.value("auto-start");
+  if (auto_start && *auto_start != "stand" && *auto_start != "crawl") {
+    throw runtime::UsageError("--auto-start must be 'stand' or 'crawl'");
+  }
+  const auto parameters = command_line.parameters();
+  ShellConfig config = load_config(parameters);
+  // The estimator's contact probability follows the planner's own schedule (a swing foot is never
+  // "in contact" for it), so with the estimator touch-down comes from the joint torques.
+  const bool torque_contact = config.contact_source == "joint_torque" ||
+                              (config.contact_source == "auto" && source == "estimator");
+  config.planner.contact_source =
+      torque_contact ? planning::ContactSource::kJointTorque : planning::ContactSource::kProbability;
+  if (config.contact_source == "probability" && source == "estimator") {
+    GROOVE_LOG_WARN("touch_down.contact_source 'probability' with the estimator: its contact flags follow the "
+                    "planner's schedule, so a swing foot may never report its touch-down");
+  }
+  GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
+  if (source == "ground-truth") GROOVE_LOG_WARN("state source: sim/ground_truth (simulation only)");
+
+  const model::Model model = model::load_urdf(config.urdf);
+  planning::CrawlPlanner planner(model, model::load_joint_map(config.joint_map));
+  std::optional<sim::Terrain> terrain;
+  if (!config.terrain_file.empty()) terrain.emplace(sim::load_terrain_file(config.terrain_file));
+  try {
+    planner.configure(config.planner, terrain ? &*terrain : nullptr);
+  } catch (const std::invalid_argument& error) {
+    throw runtime::ParameterError(parameters.source() + ": " + error.what());
+  }
+  GROOVE_LOG_INFO("terrain: %s; touch-down from %s",
+                  terrain ? config.terrain_file.c_str() : "none, planes estimated from the footholds",
+                  torque_contact ? "joint torques" : "contact probability");
+
+  runtime::Participant participant(command_line.dds_options(), "groove-planner");
+  runtime::HeartbeatPublisher heartbeat(participant, "groove-planner", 1.0 / config.planner.rate_hz);
+  runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
+  runtime::Subscriber<msg::OperatorCommand> command_reader(participant, runtime::topics::kOperatorCommand);
+  std::optional<runtime::Subscriber<msg::EstimatorState>> estimate_reader;
+  std::optional<runtime::Subscriber<msg::GroundTruth>> truth_reader;
+  if (source == "estimator") {
+    estimate_reader.emplace(participant, runtime::topics::kEstimatorState);
+  } else {
+    truth_reader.emplace(participant, runtime::topics::kGroundTruth);
+  }
+  runtime::Publisher<msg::PlannerReference> reference_writer(participant, runtime::topics::kPlannerReference);
+
+  if (auto_start) {
+    OperatorCommand start;
+    start.action = *auto_start == "crawl" ? OperatorAction::kCrawl : OperatorAction::kStand;
+    start.step_length_m = config.scenario_step_length_m;
+    start.yaw_rate_rad_s = config.scenario_yaw_rate_rad_s;
+    submit(planner, start, "--auto-start");
+  }
+
+  // Messages and plain values live here for the whole run: nothing is allocated per tick.
+  msg::HalState hal_msg;
+  msg::EstimatorState estimate_msg;
+  msg::GroundTruth truth_msg;
+  msg::OperatorCommand command_msg;
+  msg::PlannerReference reference_msg;
+  HalState hal;
+  BaseState base;
+  GroundTruth truth;
+  OperatorCommand command;
+  PlannerReference reference;
+  runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command");
+
+  runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout);
+  std::optional<std::uint64_t> next_tick;  // oldest hal/state tick not answered yet
+  std::uint64_t newest_tick = 0;
+  std::uint64_t published = 0, skipped = 0;
+  PlannerMode last_mode = planner.mode();
+  heartbeat.set_state(ProcessState::kReady);
+
+  while (!runtime::shutdown_requested()) {
+    hal_reader.wait(20ms);
+    while (hal_reader.take(hal_msg)) {
+      const auto result = runtime::from_msg(hal_msg, hal);
+      if (!result.ok()) {
+        hal_rejects.reject(result, hal_msg.header().tick());
+        continue;
+      }
+      sync.offer<0>(hal.tick, hal);
+      newest_tick = hal.tick;
+      if (!next_tick) next_tick = hal.tick;
+    }
+    if (estimate_reader) {
+      while (estimate_reader->take(estimate_msg)) {
+        const auto result = runtime::from_msg(estimate_msg, base);
+        if (result.ok()) {
+          sync.offer<1>(base.tick, base);
+        } else {
+          base_rejects.reject(result, estimate_msg.header().tick());
+        }
+      }
+    } else {
+      while (truth_reader->take(truth_msg)) {
+        const auto result = runtime::from_msg(truth_msg, truth);
+        if (result.ok()) {
+          sync.offer<1>(truth.tick, base_state_from_ground_truth(truth));
+        } else {
+          base_rejects.reject(result, truth_msg.header().tick());
+        }
+      }
+    }
+    while (command_reader.take(command_msg)) {
+      const auto result = runtime::from_msg(command_msg, command);
+      if (result.ok()) {
+        submit(planner, command, "operator");
+      } else {
+        command_rejects.reject(result, command_msg.header().tick());
+      }
+    }
+    // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout.
+    while (next_tick && *next_tick <= newest_tick) {
+      const std::uint64_t k = *next_tick;
+      const auto status = sync.poll(k, std::chrono::steady_clock::now());
+      if (status == runtime::SyncStatus::kWaiting) break;
+      if (status == runtime::SyncStatus::kTimedOut) {
+        if (++skipped == 1 || skipped % 1000 == 0) {
+          GROOVE_LOG_WARN("tick %llu: no input on input %zu within the timeout (%llu ticks skipped)",
+                          static_cast<unsigned long long>(k), sync.first_missing(k),
+                          static_cast<unsigned long long>(skipped));
+        }
+        next_tick = k + 1;
+        continue;
+      }
+      const HalState& hal_k = sync.get<0>();
+      planner.step(sync.get<1>(), hal_k, k, reference);
+      runtime::to_msg(reference, reference_msg);
+      reference_msg.header().stamp_ns(static_cast<std::uint64_t>(hal_k.stamp_ns));
+      reference_writer.publish(reference_msg);
+      ++published;
+      if (planner.mode() != last_mode) {
+        if (planner.mode() == PlannerMode::kHalted) {
+          GROOVE_LOG_ERROR("tick %llu: halted (%s) after %llu steps", static_cast<unsigned long long>(k),
+                           planning::to_string(planner.halt_reason()),
+                           static_cast<unsigned long long>(planner.steps_completed()));
+        } else {
+          GROOVE_LOG_INFO("tick %llu: %s -> %s (%llu steps, %.3f m)", static_cast<unsigned long long>(k),
+                          planning::to_string(last_mode), planning::to_string(planner.mode()),
+                          static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled());
+        }
+        last_mode = planner.mode();
+      }
+      heartbeat.set_last_tick(k);
+      heartbeat.set_state(planner.mode() == PlannerMode::kIdle     ? ProcessState::kReady
+                          : planner.mode() == PlannerMode::kHalted ? ProcessState::kDegraded
+                                                                   : ProcessState::kRunning);
+      next_tick = k + 1;
+    }
+  }
+  GROOVE_LOG_INFO("stopping: %llu references published, %llu ticks skipped, %llu steps, %.3f m; rejected %llu "
+                  "hal/state, %llu base state, %llu operator/command",
+                  static_cast<unsigned long long>(published), static_cast<unsigned long long>(skipped),
+                  static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled(),
+                  static_cast<unsigned long long>(hal_rejects.count()),
+                  static_cast<unsigned long long>(base_rejects.count()),
+                  static_cast<unsigned long long>(command_rejects.count()));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return groove::runtime::run_main(
+      "groove-planner", argc, argv,
+      "groove-planner --config FILE [--state-source estimator|ground-truth] [--auto-start stand|crawl] [options]",
+      {{"state-source", groove::runtime::OptionKind::kValue,
+        "base state from 'estimator' (default) or 'ground-truth' (sim/ground_truth, simulation only)"},
+       {"auto-start", groove::runtime::OptionKind::kValue,
+        "act as if the operator had commanded 'stand' or 'crawl' (scenario.step_length_m) at start-up"}},
+      planner_main);
+}

@@ -1,0 +1,12 @@
+# groove::planning — the quasi-static crawl planner: mode machine, CoM shifts inside the support
+# triangles, swing-foot trajectories, touch-down handling, terrain normals (from a terrain
+# description or estimated from the footholds). No middleware here.
+groove_add_component(planning
+  SOURCES
+    src/crawl_planner.cpp
+    src/plane_estimate.cpp
+    src/robot_kinematics.cpp
+    src/support_triangle.cpp
+    src/swing_trajectory.cpp
+    src/terrain_map.cpp
+  DEPS groove::model groove::sim groove::types Eigen3::Eigen)

@@ -1,0 +1,279 @@
+#pragma once
+// The motion generation block of Focchi et al. (Fig. 1): a quasi-static crawl that keeps the CoM
+// inside the support triangle, swings one leg at a time, adapts its footholds to the terrain and
+// hands the whole-body controller (components/control) each stance foot's contact normal and μ.
+//
+// @system CrawlPlanner (one step per HAL tick, rate_hz)
+//   inputs   BaseState        base pose p_WB, q_WB (world); status (kNotConverged = not usable);
+//                             contact_probability per foot (touch-down, ContactSource::kProbability)
+//            HalState         joint positions (foot centres and CoM through the model) and measured
+//                             torques (contact forces, ContactSource::kJointTorque)
+//            OperatorCommand  through submit(): stand / crawl (forward and lateral speed or step
+//                             length, yaw rate) / stop / sit down
+//            terrain          optional, at configure(): a terrain description (hal/sim's Terrain)
+//   output   PlannerReference every tick: mode, gait phase, CoM p/v/a, base R_d, ω_d, ω̇_d (world),
+//                             stance flags, per-foot unit normal n_W and μ, per-foot position,
+//                             velocity, acceleration (stance: the foothold at rest; swing: target)
+//   state    mode, gait frame and cycle, footholds and their normals, the current CoM and
+//            orientation segments, the swing trajectory, one terrain-plane estimate per side
+//   params   CrawlConfig (deploy/config/planner.yaml)
+// Everything in world coordinates; foot positions are foot-sphere centres (the controller tracks
+// the foot frame origin). Time is tick / rate_hz.
+//
+// Mode machine (PlannerMode, groove/types/state.hpp). Commands set a goal; transitions happen at
+// tick boundaries inside step():
+//
+//   kIdle     --stand|crawl, base state usable-->  kStandUp   (a pending crawl is remembered)
+//   kStandUp  --height ramp done-->                kStand
+//   kStand    --crawl-->                           kCrawl
+//   kCrawl    --stop|stand, or scenario distance-> kStopping  (finish the step in progress)
+//   kStopping --step done, CoM re-centred-->       kStand     (then kCrawl if crawl was commanded)
+//   kStand    --sit down-->                        kSitDown
+//   kSitDown  --height ramp done-->                kIdle      (the controller then damps)
+//   any mode but kIdle --fault-->                  kHalted    (only reset() leaves it)
+//
+// submit() answers at once, per (command, mode); "·" = ignored (nothing to change):
+//            kIdle     kStandUp   kStand    kCrawl    kStopping  kSitDown  kHalted
+//   stand    accepted  ·          ·         accepted  ·          rejected  rejected
+//   crawl    accepted  accepted   accepted  accepted  accepted   rejected  rejected
+//   stop     ·         ·          ·         accepted  ·          ·         rejected
+//   sit down ·         rejected   accepted  rejected  rejected   ·         rejected
+// A stand or stop that cancels a pending crawl (commanded in kIdle, kStandUp or kStopping) is
+// accepted too. A crawl command while crawling updates the speeds from the next cycle on; in
+// kStopping it restarts the crawl once the robot stands. stop in kIdle forgets the goal.
+// The scenario distance (stop_after_distance_m) stops the crawl once, like a stop command.
+// Faults (HaltReason): the base state stops being usable, no touch-down within the search, or a
+// support triangle too small for the stability margin.
+//
+// Crawl (one step per leg, order LH, LF, RH, RF; one cycle = four steps):
+//   1. shift: all four feet stance; the CoM moves (minimum-jerk, shift_duration_s) to the point of
+//      the next support triangle (the other three feet) nearest to the gait's progression point
+//      that keeps stability_margin_m from every edge; the base orientation moves to its next
+//      target at the same time;
+//   2. swing: the three feet stance, the CoM at rest at that point; the swing foot follows
+//      SwingTrajectory from its foothold to its target (swing_duration_s, step_height_m);
+//   3. touch-down: after early_contact_fraction of the swing, contact ends the swing where the foot
+//      is; no contact by the end of the swing continues the search along −n up to search_depth_m
+//      (at search_speed_m_s peak); none by then halts: the CoM stays where it is (inside the
+//      other three feet's triangle with the margin), those three stay stance and the searching
+//      foot holds its position in swing. It is not declared stance: the controller would load a
+//      foot that touches nothing.
+// The CoM is C² (every segment is minimum-jerk between rest states) and the stance set changes
+// only while the CoM is at rest: exactly three feet during a swing, four during a shift.
+// Targets: the gait frame G (x, y, yaw) advances by the commanded step (step_length_m, or
+// forward/lateral speed × cycle time, clamped to max_step_length_m) and yaw (yaw_rate × cycle
+// time) once per cycle; each foot steps to G_next ⊕ (±foot_offset_x_m, ±foot_offset_y_m), put on
+// the terrain (see below), pulled back towards its old foothold (by quarters, down to stepping in
+// place) if the leg cannot follow the whole swing within its joint limits from the base pose
+// expected during the swing.
+//
+// Terrain normals and μ: with a terrain description, each foot gets the normal of the surface it
+// stands on and targets lie on the terrain; without one, each side (left LF, LH; right RF, RH)
+// keeps its own plane estimate from its footholds (plane_estimate.hpp), targets lie on that
+// plane, and each target is moved alternately up and down the side's plane by lateral_probe_m so
+// that the footholds span it. μ is the controller's μ (CrawlConfig::mu), never the terrain's.
+//
+// Force handover: the reference cannot ramp a foot's force bound (it has no f_max field), so the
+// planner makes the switches benign instead: a foot leaves the stance set only once the CoM has
+// come to rest at least stability_margin_m inside the triangle of the other three, so the
+// three-foot QP has slack and the desired wrench is the same before and after; a foot rejoins the
+// stance set only when its contact is detected. Ramping the per-foot load is left to the
+// controller.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "groove/model/joint_map.hpp"
+#include "groove/model/model.hpp"
+#include "groove/planning/plane_estimate.hpp"
+#include "groove/planning/robot_kinematics.hpp"
+#include "groove/planning/swing_trajectory.hpp"
+#include "groove/planning/terrain_map.hpp"
+#include "groove/sim/terrain.hpp"
+#include "groove/types/hal.hpp"
+#include "groove/types/state.hpp"
+
+namespace groove::planning {
+
+enum class ContactSource : std::uint8_t {
+  kProbability = 0,  // BaseState::contact_probability ≥ contact_probability_threshold
+  kJointTorque = 1,  // estimated force along the target normal ≥ contact_force_threshold_N
+};
+
+struct CrawlConfig {
+  double rate_hz = 1000.0;                 // step() calls per second (> 0)
+  // Gait
+  double max_step_length_m = 0.25;         // bound on |step| per cycle (> 0)
+  double max_yaw_rate_rad_s = 0.2;         // bound on |yaw rate| (≥ 0)
+  double step_height_m = 0.10;             // swing clearance along the normal (> 0)
+  double swing_duration_s = 1.0;           // (> 0)
+  double shift_duration_s = 1.0;           // CoM shift before each swing (> 0)
+  double stability_margin_m = 0.06;        // CoM projection to every support-triangle edge (≥ 0.04)
+  double foot_offset_x_m = 0.3674;         // nominal foothold, gait frame: (±x, ±y) (> 0)
+  double foot_offset_y_m = 0.3233;         //   HyQ's standing pose, FACTS.md §5.1
+  // Height: CoM above the mean foot-centre height, along gravity. 0 keeps the height the robot
+  // has when the stand-up starts. 0.528 = HyQ's standing pose (FACTS.md §5.1: CoM 0.5496 m above
+  // the ground with the 0.02175 m foot spheres touching it).
+  double com_height_m = 0.528;
+  double sit_com_height_m = 0.30;          // where sit-down ends, or as low as the legs reach (> 0, < standing height)
+  double stand_up_duration_s = 2.0;        // (> 0)
+  double sit_down_duration_s = 2.0;        // (> 0)
+  bool follow_slope = false;               // false: trunk level (the paper); true: parallel to the
+                                           // plane of the four footholds
+  // Touch-down
+  ContactSource contact_source = ContactSource::kProbability;
+  double contact_probability_threshold = 0.5;  // (0, 1]
+  double contact_force_threshold_N = 30.0;     // (> 0)
+  double early_contact_fraction = 0.5;         // contacts before this fraction of the swing are ignored, [0, 1)
+  double search_depth_m = 0.08;                // (≥ 0)
+  double search_speed_m_s = 0.05;              // peak speed of the search (> 0)
+  // Terrain
+  double mu = 0.5;                         // the controller's friction coefficient, (0, 2]
+  int plane_window = 10;                   // footholds per side in the plane estimate, [3, 16]
+  double plane_min_spread_m = 0.01;        // spread below which footholds do not span a direction (> 0)
+  double lateral_probe_m = 0.05;           // foothold offset up/down a side's plane when estimating (≥ 0)
+  double prior_force_threshold_N = 50.0;   // a side's force direction is a prior above this (> 0)
+  // Scenario
+  double stop_after_distance_m = 0.0;      // stop once the CoM is this far from the crawl's start (0: never)
+};
+
+enum class PlannerStatus : std::uint8_t {
+  kOk = 0,
+  kWaiting = 1,  // kIdle: no usable base state or no stand/crawl command yet
+  kHalted = 2,   // see halt_reason()
+};
+
+enum class CommandStatus : std::uint8_t { kAccepted = 0, kIgnored = 1, kRejected = 2 };
+
+enum class HaltReason : std::uint8_t {
+  kNone = 0,
+  kStateLost = 1,          // base state no longer usable while the robot was controlled
+  kTouchDownNotFound = 2,  // no contact within search_depth_m past the target
+  kSupportTooSmall = 3,    // the next support triangle's inradius is below the margin
+};
+
+const char* to_string(CommandStatus status);
+const char* to_string(HaltReason reason);
+const char* to_string(PlannerMode mode);
+
+class CrawlPlanner {
+ public:
+  // The model must outlive the planner. Throws std::invalid_argument if the model and joint map
+  // do not fit (see RobotKinematics).
+  CrawlPlanner(const model::Model& model, const model::JointMapSpec& joint_map);
+
+  // Validates and applies the config, takes a copy of the terrain description if one is given
+  // (none: terrain planes are estimated), then reset(). Throws std::invalid_argument naming the
+  // field and value.
+  void configure(const CrawlConfig& config, const sim::Terrain* terrain = nullptr);
+  // Back to kIdle with no goal; forgets footholds, the gait and the plane estimates.
+  void reset();
+
+  // A new operator command (see the table above). Allocation-free.
+  CommandStatus submit(const OperatorCommand& command);
+
+  // One tick. Fills `out` completely. Allocation-free, no exception.
+  PlannerStatus step(const BaseState& base, const HalState& hal, std::uint64_t tick, PlannerReference& out);
+
+  PlannerMode mode() const { return mode_; }
+  HaltReason halt_reason() const { return halt_reason_; }
+  const CrawlConfig& config() const { return config_; }
+  bool has_terrain() const { return terrain_.has_value(); }
+  // Plane estimate of the left (LF, LH) or right (RF, RH) side; meaningful without a terrain.
+  const PlaneFit& side_plane(bool left) const { return planes_[left ? 0 : 1].estimate(); }
+  // Largest horizontal distance of the CoM reference from where the first crawl started [m]
+  // (the sway of the crawl does not count).
+  double distance_travelled() const { return distance_m_; }
+  // Steps completed (touch-downs) since reset().
+  std::uint64_t steps_completed() const { return steps_completed_; }
+  const RobotKinematics& kinematics() const { return kinematics_; }
+
+ private:
+  enum class Goal : std::uint8_t { kNone, kStand, kCrawl, kSitDown };
+  enum class Phase : std::uint8_t { kShift, kSwing, kRecentre };
+
+  // CoM position and base orientation between two rest states, minimum-jerk in time.
+  struct PoseSegment {
+    Eigen::Vector3d p0{Eigen::Vector3d::Zero()};
+    Eigen::Vector3d p1{Eigen::Vector3d::Zero()};
+    Eigen::Quaterniond q0{Eigen::Quaterniond::Identity()};
+    Eigen::Quaterniond q1{Eigen::Quaterniond::Identity()};
+    Eigen::Vector3d rotation_W{Eigen::Vector3d::Zero()};  // q1 = Exp(rotation_W) q0, world axes
+    double t0 = 0.0;
+    double duration = 1.0;
+    double end() const { return t0 + duration; }
+  };
+
+  // Where the crawl is going: the centre of the nominal stance and its heading.
+  struct GaitFrame {
+    Eigen::Vector2d xy{Eigen::Vector2d::Zero()};  // world x, y [m]
+    double yaw = 0.0;                              // [rad]
+  };
+
+  void start_stand_up(double t);
+  void start_sit_down(double t);
+  void start_crawl(double t);
+  void start_step(double t);
+  void start_recentre(double t);
+  void advance_gait(double t, const BaseState& base);
+  void touch_down(double t, const Eigen::Vector3d& p_WF);
+  void halt(HaltReason reason, double t);
+  bool contact(Leg leg, const BaseState& base) const;
+  // Plans the swing of `leg` to its target for the gait frame's next pose (pulled back if the
+  // leg cannot follow it from base pose p_WB, q_WB); sets swing_ and swing_target_n_W_.
+  void plan_swing(Leg leg, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB);
+  // The foot centre on the terrain (description or side plane) at horizontal xy; sets the normal.
+  Eigen::Vector3d on_surface(Leg leg, const Eigen::Vector2d& xy, Eigen::Vector3d& n_W) const;
+  void init_normals();
+  Eigen::Quaterniond trunk_target(double yaw) const;
+  double stand_height() const;
+  double mean_foothold_z() const;
+  void begin_segment(double t, double duration, const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1);
+  void fill(double t, std::uint64_t tick, PlannerReference& out) const;
+
+  RobotKinematics kinematics_;
+  CrawlConfig config_;
+  std::optional<TerrainMap> terrain_;
+
+  // Mode machine
+  PlannerMode mode_ = PlannerMode::kIdle;
+  HaltReason halt_reason_ = HaltReason::kNone;
+  Goal goal_ = Goal::kNone;
+  OperatorCommand crawl_command_{};
+  bool scenario_done_ = false;
+
+  // Feet
+  FootPositions foothold_W_{};                 // foot centres of the stance feet [m]
+  FootPositions n_W_{};                        // terrain normal under each foothold
+  FootFlags stance_{};
+  std::array<int, kNumLegs> steps_per_leg_{};
+  std::array<SidePlaneEstimator, 2> planes_{};  // left (LF, LH), right (RF, RH)
+
+  // Motion
+  PoseSegment segment_;
+  double measured_height_m_ = 0.0;  // CoM above the mean foothold when the stand-up started
+  GaitFrame gait_{};                // at the start of the current cycle
+  GaitFrame gait_next_{};           // at its end
+  bool gait_initialised_ = false;
+  int cycle_leg_ = 0;               // position in kCrawlOrder of the leg stepping now or next
+  Phase phase_ = Phase::kShift;
+  Leg swing_leg_ = Leg::LH;
+  double swing_t0_ = 0.0;           // lift-off time [s]
+  SwingTrajectory swing_;
+  Eigen::Vector3d swing_target_n_W_{Eigen::Vector3d::UnitZ()};
+  bool swing_held_ = false;         // halted mid-swing: the swing foot holds held_swing_p_W_
+  Eigen::Vector3d held_swing_p_W_{Eigen::Vector3d::Zero()};
+  bool crawl_started_ = false;
+  double distance_m_ = 0.0;
+  Eigen::Vector2d crawl_origin_xy_{Eigen::Vector2d::Zero()};  // CoM reference when the first crawl began
+  std::uint64_t steps_completed_ = 0;
+};
+
+// The crawl order: LH, LF, RH, RF.
+inline constexpr std::array<Leg, kNumLegs> kCrawlOrder{Leg::LH, Leg::LF, Leg::RH, Leg::RF};
+
+}  // namespace groove::planning

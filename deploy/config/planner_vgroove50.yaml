@@ -1,0 +1,43 @@
+# groove-planner for the V-groove of deploy/config/terrain_vgroove50.yaml, with its terrain
+# description: each foot gets its wall's exact normal. Everything else as planner.yaml.
+robot:
+  urdf: ../../hal/hyq/hyq.urdf           # paths are relative to this file
+  joint_map: ../../hal/hyq/hyq_joint_map.yaml
+planner:
+  rate_hz: 1000.0            # HAL rate: one reference per hal/state tick
+  input_timeout_s: 0.5       # wait this long for the inputs of a tick before skipping it
+gait:                        # crawl order LH, LF, RH, RF; one cycle = 4 x (shift + swing)
+  max_step_length_m: 0.25    # bound on the commanded step per cycle (step_length or speed x cycle time)
+  max_yaw_rate_rad_s: 0.2
+  step_height_m: 0.10        # swing clearance along the terrain normal
+  swing_duration_s: 1.0
+  shift_duration_s: 1.0      # CoM shift (minimum jerk) before each lift-off, all four feet down
+  stability_margin_m: 0.06   # CoM projection to every edge of the support triangle during a swing
+  foot_offset_x_m: 0.3674    # nominal footholds (+-x, +-y) about the gait centre: HyQ's standing
+  foot_offset_y_m: 0.3233    #   pose, FACTS.md 5.1
+  follow_slope: false        # false: level trunk (the paper); true: parallel to the footholds' plane
+stand:
+  com_height_m: 0.528        # CoM above the mean foot-centre height; 0 = keep the height at stand-up
+                             #   (0.528: HyQ's standing pose, CoM 0.5496 m above ground, feet r 0.02175)
+  sit_com_height_m: 0.30     # sit-down goes this low, or as low as the legs reach the footholds
+  stand_up_duration_s: 2.0
+  sit_down_duration_s: 2.0
+touch_down:
+  contact_source: auto       # auto | probability | joint_torque; auto: probability with
+                             #   --state-source ground-truth, joint torques with the estimator
+  contact_probability_threshold: 0.5
+  contact_force_threshold_N: 30.0     # along the normal; = 2 cm of swing-impedance error at 1500 N/m
+  early_contact_fraction: 0.5         # contacts before half the swing are ignored
+  search_depth_m: 0.08                # past the target along -n, then halt
+  search_speed_m_s: 0.05              # peak speed of the search
+terrain:
+  file: terrain_vgroove50.yaml        # terrain description (hal/sim schema), relative to this file
+  mu: 0.5                    # the controller's friction coefficient (the paper's conservative 0.5)
+  plane_window: 10           # footholds per side in the plane estimate
+  plane_min_spread_m: 0.01   # spread below which footholds do not span a direction
+  lateral_probe_m: 0.05      # when estimating: targets alternately 5 cm up and down each side's plane
+  prior_force_threshold_N: 50.0       # a side's contact force direction is the first prior above this
+scenario:
+  step_length_m: 0.15        # step of --auto-start crawl
+  yaw_rate_rad_s: 0.0        # yaw rate of --auto-start crawl
+  distance_m: 0.0            # stop once the CoM is this far (horizontally) from the crawl start; 0 = never

@@ -1,0 +1,3 @@
+groove_add_unit_test(planning_test
+  SOURCES support_triangle_test.cpp swing_trajectory_test.cpp plane_estimate_test.cpp crawl_planner_test.cpp
+  DEPS groove::planning groove::control groove::test_support)
