@@ -71,6 +71,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   g.plane_window = static_cast<int>(p.get_int("terrain.plane_window", 3, planning::SidePlaneEstimator::kMaxWindow));
   g.plane_min_spread_m = p.get_double("terrain.plane_min_spread_m", {1e-4, 0.5});
   g.lateral_probe_m = p.get_double("terrain.lateral_probe_m", {0.0, 0.15});
+  g.plane_sample_spacing_m = p.get_double("terrain.plane_sample_spacing_m", {1e-3, 0.2});
   g.prior_force_threshold_N = p.get_double("terrain.prior_force_threshold_N", {1.0, 1e4});
   c.scenario_step_length_m = p.get_double("scenario.step_length_m", {0.0, 0.5});
   c.scenario_yaw_rate_rad_s = p.get_double("scenario.yaw_rate_rad_s", {-2.0, 2.0});

@@ -12,7 +12,7 @@ gait:                        # crawl order LH, LF, RH, RF; one cycle = 4 x (shif
   step_height_m: 0.10        # swing clearance along the terrain normal
   swing_duration_s: 1.0
   shift_duration_s: 1.0      # CoM shift (minimum jerk) before each lift-off, all four feet down
-  stability_margin_m: 0.06   # CoM projection to every edge of the support triangle during a swing
+  stability_margin_m: 0.12   # CoM projection to every edge of the support triangle during a swing
   foot_offset_x_m: 0.3674    # nominal footholds (+-x, +-y) about the gait centre: HyQ's standing
   foot_offset_y_m: 0.3233    #   pose, FACTS.md 5.1
   follow_slope: false        # false: level trunk (the paper); true: parallel to the footholds' plane
@@ -34,8 +34,9 @@ terrain:
   file: terrain_vgroove50.yaml        # terrain description (hal/sim schema), relative to this file
   mu: 0.5                    # the controller's friction coefficient (the paper's conservative 0.5)
   plane_window: 10           # footholds per side in the plane estimate
-  plane_min_spread_m: 0.01   # spread below which footholds do not span a direction
+  plane_min_spread_m: 0.005  # spread (standard deviation) below which footholds do not span a direction
   lateral_probe_m: 0.05      # when estimating: targets alternately 5 cm up and down each side's plane
+  plane_sample_spacing_m: 0.01        # when estimating: a stance foot that moved 1 cm adds a sample
   prior_force_threshold_N: 50.0       # a side's contact force direction is the first prior above this
 scenario:
   step_length_m: 0.15        # step of --auto-start crawl

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <string>
 
 #include "groove/planning/min_jerk.hpp"
 #include "groove/planning/support_triangle.hpp"
@@ -134,6 +132,8 @@ void CrawlPlanner::configure(const CrawlConfig& c, const sim::Terrain* terrain) 
           "must be in [3, 16]");
   require(finite_positive(c.plane_min_spread_m), "plane_min_spread_m", c.plane_min_spread_m, "must be > 0");
   require(finite_non_negative(c.lateral_probe_m), "lateral_probe_m", c.lateral_probe_m, "must be >= 0");
+  require(finite_positive(c.plane_sample_spacing_m), "plane_sample_spacing_m", c.plane_sample_spacing_m,
+          "must be > 0");
   require(finite_positive(c.prior_force_threshold_N), "prior_force_threshold_N", c.prior_force_threshold_N,
           "must be > 0");
   require(finite_non_negative(c.stop_after_distance_m), "stop_after_distance_m", c.stop_after_distance_m,
@@ -151,6 +151,7 @@ void CrawlPlanner::reset() {
   crawl_command_ = OperatorCommand{};
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     foothold_W_[i].setZero();
+    last_sample_W_[i].setZero();
     n_W_[i] = Eigen::Vector3d::UnitZ();
     stance_[i] = true;
     steps_per_leg_[i] = 0;
@@ -214,6 +215,7 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
   kinematics_.update(base, hal);
   const bool usable = base.status != EstimatorStatus::kNotConverged;
   if (!usable && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) halt(HaltReason::kStateLost, t);
+  if (!terrain_ && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) sample_sliding_feet();
 
   switch (mode_) {
     case PlannerMode::kIdle:
@@ -393,11 +395,9 @@ void CrawlPlanner::touch_down(double t, const Eigen::Vector3d& p_WF) {
     const int surface = terrain_->surface_under(p_WF);
     n_W_[at(leg)] = surface >= 0 ? terrain_->terrain().surface(surface).n_W : swing_target_n_W_;
   } else {
-    SidePlaneEstimator& plane = planes_[side_of(leg)];
-    plane.add(p_WF);
-    for (const Leg other : kLegs) {
-      if (is_left(other) == is_left(leg)) n_W_[at(other)] = plane.estimate().n_W;
-    }
+    planes_[side_of(leg)].add(p_WF);
+    last_sample_W_[at(leg)] = p_WF;
+    set_side_normals(leg);
   }
   cycle_leg_ = (cycle_leg_ + 1) % kNumLegs;
   if (cycle_leg_ == 0) gait_ = gait_next_;
@@ -416,11 +416,9 @@ void CrawlPlanner::halt(HaltReason reason, double t) {
   segment_.p0 = segment_.p1 = p;
   segment_.q0 = segment_.q1 = q;
   segment_.rotation_W.setZero();
-  if (mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping) {
-    if (phase_ == Phase::kSwing) {
-      held_swing_p_W_ = swing_.sample(t - swing_t0_).p_W;
-      swing_held_ = true;
-    }
+  if ((mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping) && !stance_[at(swing_leg_)]) {
+    held_swing_p_W_ = swing_.sample(t - swing_t0_).p_W;
+    swing_held_ = true;
   }
   mode_ = PlannerMode::kHalted;
   halt_reason_ = reason;
@@ -501,11 +499,35 @@ void CrawlPlanner::init_normals() {
     }
     if (force.norm() >= config_.prior_force_threshold_N) plane.set_prior(force.normalized());
     for (const Leg leg : kLegs) {
-      if (side_of(leg) == side) plane.add(foothold_W_[at(leg)]);
+      if (side_of(leg) != side) continue;
+      plane.add(foothold_W_[at(leg)]);
+      last_sample_W_[at(leg)] = foothold_W_[at(leg)];
     }
     for (const Leg leg : kLegs) {
       if (side_of(leg) == side) n_W_[at(leg)] = plane.estimate().n_W;
     }
+  }
+}
+
+void CrawlPlanner::sample_sliding_feet() {
+  // A stance foot stays on the terrain however it moves (slides, or rolls as the leg turns over
+  // it), so where it has moved to is a point of its surface: on a wall whose slope the vertical
+  // prior gets wrong, the first centimetre a foot slides down it fixes the wall's plane.
+  for (const Leg leg : kLegs) {
+    const auto i = at(leg);
+    if (!stance_[i]) continue;
+    const Eigen::Vector3d& p = kinematics_.p_WF()[i];
+    if ((p - last_sample_W_[i]).norm() < config_.plane_sample_spacing_m) continue;
+    last_sample_W_[i] = p;
+    foothold_W_[i] = p;
+    planes_[side_of(leg)].add(p);
+    set_side_normals(leg);
+  }
+}
+
+void CrawlPlanner::set_side_normals(Leg leg) {
+  for (const Leg other : kLegs) {
+    if (is_left(other) == is_left(leg)) n_W_[at(other)] = planes_[side_of(leg)].estimate().n_W;
   }
 }
 

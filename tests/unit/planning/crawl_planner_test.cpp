@@ -96,7 +96,9 @@ class Loop {
   void tick() {
     status = planner.step(robot.base(), robot.hal(), k, reference);
     if (after_step) after_step();
-    ik_ok = robot.place(reference) && ik_ok;
+    PlannerReference placed = reference;
+    if (move_feet) move_feet(placed);
+    ik_ok = robot.place(placed) && ik_ok;
     history.push_back(reference);
     steps.push_back(planner.steps_completed());
     ++k;
@@ -119,6 +121,7 @@ class Loop {
   std::vector<PlannerReference> history;
   std::vector<std::uint64_t> steps;  // touch-downs so far, per tick
   std::function<void()> after_step;  // between the planner's step and the robot's placement
+  std::function<void(PlannerReference&)> move_feet;  // where the feet really go, if not the reference
 };
 
 struct RunChecks {
@@ -260,9 +263,19 @@ TEST_F(CrawlPlannerTest, FlatGroundTwoCycles) {
     EXPECT_TRUE(loop.reference.n_W[i].isApprox(Eigen::Vector3d::UnitZ()));
     EXPECT_DOUBLE_EQ(loop.reference.mu[i], 0.5);
   }
-  // The last swing (RF) of the second cycle: the CoM near the progression point of that step, a
-  // cycle plus 3.5/4 of a step from the start.
-  EXPECT_NEAR(loop.planner.distance_travelled(), (1.0 + 3.5 / 4.0) * kStep, 0.02);
+  // The distance the scenario stop uses: the largest horizontal distance of the CoM reference from
+  // where the crawl started, the sway included.
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  double farthest = 0.0;
+  for (const PlannerReference& r : loop.history) {
+    if (r.mode != PlannerMode::kCrawl) {
+      start = r.p_WC.head<2>();
+      continue;
+    }
+    farthest = std::max(farthest, (r.p_WC.head<2>() - start).norm());
+  }
+  EXPECT_NEAR(loop.planner.distance_travelled(), farthest, 1e-12);
+  EXPECT_GT(farthest, kStep);
 }
 
 TEST_F(CrawlPlannerTest, GrooveWithTerrainDescriptionUsesTheWallNormals) {
@@ -328,6 +341,37 @@ TEST_F(CrawlPlannerTest, GrooveWithoutTerrainEstimatesEachWallWithin1Degree) {
     const Eigen::Vector3d n = is_left(leg) ? left : right;
     const Eigen::Vector3d edge(0.0, is_left(leg) ? 0.15 : -0.15, 0.0);
     EXPECT_NEAR((loop.reference.p_WF[i] - edge).dot(n), kFootRadius, 1e-5) << kLegNames[i];
+  }
+}
+
+TEST_F(CrawlPlannerTest, SlidingStanceFeetGiveTheWallsPlanes) {
+  // No terrain description, so the stand-up starts with vertical normals on the 50° walls and the
+  // feet slide down them (here: 2 cm/s down the slope for the first second, as the simulated robot
+  // does). The positions they slide through are points of the walls.
+  Loop loop(model_, spec_, vgroove(), config(), nullptr);
+  loop.stand_nominal(loop.planner.config().com_height_m);
+  const double rate = loop.planner.config().rate_hz;
+  const FootPositions start = loop.robot.feet();
+  loop.move_feet = [&](PlannerReference& r) {
+    const double t = static_cast<double>(r.tick) / rate;
+    for (const Leg leg : kLegs) {
+      const auto i = static_cast<std::size_t>(index(leg));
+      const double side = is_left(leg) ? 1.0 : -1.0;
+      const Eigen::Vector3d down_slope(0.0, -side * std::cos(50 * kDeg), -std::sin(50 * kDeg));
+      r.p_WF[i] = start[i] + 0.02 * std::min(t, 1.0) * down_slope;
+    }
+  };
+  loop.planner.submit(command(OperatorAction::kStand));
+  ASSERT_TRUE(loop.run_until([&] { return loop.planner.mode() == PlannerMode::kStand; }, 5000));
+  const Eigen::Vector3d left(0.0, -std::sin(50 * kDeg), std::cos(50 * kDeg));
+  const Eigen::Vector3d right(0.0, std::sin(50 * kDeg), std::cos(50 * kDeg));
+  EXPECT_EQ(loop.planner.side_plane(true).kind, PlaneFitKind::kPlane);
+  EXPECT_LT(std::acos(std::min(1.0, loop.planner.side_plane(true).n_W.dot(left))) / kDeg, 1.0);
+  EXPECT_LT(std::acos(std::min(1.0, loop.planner.side_plane(false).n_W.dot(right))) / kDeg, 1.0);
+  // The footholds follow the feet.
+  for (const Leg leg : kLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    EXPECT_LT((loop.reference.p_WF[i] - loop.robot.feet()[i]).norm(), loop.planner.config().plane_sample_spacing_m);
   }
 }
 

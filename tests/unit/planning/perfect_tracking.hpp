@@ -76,6 +76,10 @@ class PerfectTracking {
     set_q(p_WB, q_WB);
     base_.p_WB = p_WB;
     base_.q_WB = q_WB;
+    // Moving as the reference does (the legs' joint rates are left at zero), so the controller's
+    // damping terms see no tracking error.
+    base_.v_WB = reference.v_WC;
+    base_.w_WB_B = q_WB.conjugate() * reference.w_WB;
     base_.tick = reference.tick + 1;
     hal_.tick = reference.tick + 1;
     // Torques: what the controller commands for this state and reference; before the planner

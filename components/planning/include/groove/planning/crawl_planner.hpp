@@ -71,14 +71,16 @@
 // stands on and targets lie on the terrain; without one, each side (left LF, LH; right RF, RH)
 // keeps its own plane estimate from its footholds (plane_estimate.hpp), targets lie on that
 // plane, and each target is moved alternately up and down the side's plane by lateral_probe_m so
-// that the footholds span it. μ is the controller's μ (CrawlConfig::mu), never the terrain's.
+// that the footholds span it; a stance foot that moves on the terrain (slides) by
+// plane_sample_spacing_m adds its new position as a sample and becomes that foothold. μ is the
+// controller's μ (CrawlConfig::mu), never the terrain's.
 //
-// Force handover: the reference cannot ramp a foot's force bound (it has no f_max field), so the
-// planner makes the switches benign instead: a foot leaves the stance set only once the CoM has
-// come to rest at least stability_margin_m inside the triangle of the other three, so the
-// three-foot QP has slack and the desired wrench is the same before and after; a foot rejoins the
-// stance set only when its contact is detected. Ramping the per-foot load is left to the
-// controller.
+// Force handover: the reference cannot ramp a foot's force bound (it has no f_max field). What
+// the planner does instead: a foot leaves the stance set only once the CoM has come to rest at
+// least stability_margin_m inside the triangle of the other three, so the three-foot QP has slack
+// and the desired wrench is the same before and after; a foot rejoins the stance set only when
+// its contact is detected. The per-foot forces still jump at both switches (the four-foot
+// solution loads the leg about to swing); ramping them is left to the controller.
 
 #include <array>
 #include <cstdint>
@@ -112,7 +114,7 @@ struct CrawlConfig {
   double step_height_m = 0.10;             // swing clearance along the normal (> 0)
   double swing_duration_s = 1.0;           // (> 0)
   double shift_duration_s = 1.0;           // CoM shift before each swing (> 0)
-  double stability_margin_m = 0.06;        // CoM projection to every support-triangle edge (≥ 0.04)
+  double stability_margin_m = 0.12;        // CoM projection to every support-triangle edge (≥ 0)
   double foot_offset_x_m = 0.3674;         // nominal foothold, gait frame: (±x, ±y) (> 0)
   double foot_offset_y_m = 0.3233;         //   HyQ's standing pose, FACTS.md §5.1
   // Height: CoM above the mean foot-centre height, along gravity. 0 keeps the height the robot
@@ -134,8 +136,9 @@ struct CrawlConfig {
   // Terrain
   double mu = 0.5;                         // the controller's friction coefficient, (0, 2]
   int plane_window = 10;                   // footholds per side in the plane estimate, [3, 16]
-  double plane_min_spread_m = 0.01;        // spread below which footholds do not span a direction (> 0)
+  double plane_min_spread_m = 0.005;       // spread below which footholds do not span a direction (> 0)
   double lateral_probe_m = 0.05;           // foothold offset up/down a side's plane when estimating (≥ 0)
+  double plane_sample_spacing_m = 0.01;    // a stance foot that moved this far adds a sample (> 0)
   double prior_force_threshold_N = 50.0;   // a side's force direction is a prior above this (> 0)
   // Scenario
   double stop_after_distance_m = 0.0;      // stop once the CoM is this far from the crawl's start (0: never)
@@ -229,6 +232,9 @@ class CrawlPlanner {
   // The foot centre on the terrain (description or side plane) at horizontal xy; sets the normal.
   Eigen::Vector3d on_surface(Leg leg, const Eigen::Vector2d& xy, Eigen::Vector3d& n_W) const;
   void init_normals();
+  // Without a terrain description: stance feet that moved on the terrain sample it.
+  void sample_sliding_feet();
+  void set_side_normals(Leg leg);
   Eigen::Quaterniond trunk_target(double yaw) const;
   double stand_height() const;
   double mean_foothold_z() const;
@@ -252,6 +258,7 @@ class CrawlPlanner {
   FootFlags stance_{};
   std::array<int, kNumLegs> steps_per_leg_{};
   std::array<SidePlaneEstimator, 2> planes_{};  // left (LF, LH), right (RF, RH)
+  FootPositions last_sample_W_{};               // each foot's latest plane sample
 
   // Motion
   PoseSegment segment_;

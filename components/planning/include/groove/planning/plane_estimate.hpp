@@ -2,9 +2,10 @@
 // On-line terrain planes from footholds, for a planner that has no terrain description.
 //
 // Each side of the robot (left feet LF, LH; right feet RF, RH) keeps its own plane, estimated from
-// that side's recent footholds (foot centres at touch-down, world frame): on a V-groove each wall
-// is a plane of its own. The footholds of a foot lie on the terrain offset by the foot radius
-// along its normal, so their plane has the terrain's normal.
+// that side's recent foothold samples (foot centres at touch-down, and where a stance foot has
+// slid to; world frame): on a V-groove each wall is a plane of its own. A foot's centre lies on
+// the terrain offset by the foot radius along its normal, so the samples' plane has the terrain's
+// normal.
 //
 // fit_plane (least squares, total: the plane minimising the sum of squared distances):
 //   c = mean of the points,  C = Σ (p − c)(p − c)ᵀ / N  with eigenvalues λ0 ≤ λ1 ≤ λ2.
@@ -23,7 +24,8 @@
 // contact force direction only bounds the slope (a static force can be anywhere inside the
 // friction cone). The crawl planner therefore, when it estimates, moves each foot's target
 // alternately up and down the wall by a probe offset (CrawlConfig::lateral_probe_m): after the
-// first step of a side its footholds span the wall.
+// first step of a side its footholds span the wall. Feet that slide down a wall (while the prior
+// is wrong) span it too.
 
 #include <array>
 #include <cstdint>
