@@ -72,6 +72,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   g.plane_min_spread_m = p.get_double("terrain.plane_min_spread_m", {1e-4, 0.5});
   g.lateral_probe_m = p.get_double("terrain.lateral_probe_m", {0.0, 0.15});
   g.plane_sample_spacing_m = p.get_double("terrain.plane_sample_spacing_m", {1e-3, 0.2});
+  g.plane_sample_settle_s = p.get_double("terrain.plane_sample_settle_s", {0.0, 10.0});
   g.prior_force_threshold_N = p.get_double("terrain.prior_force_threshold_N", {1.0, 1e4});
   c.scenario_step_length_m = p.get_double("scenario.step_length_m", {0.0, 0.5});
   c.scenario_yaw_rate_rad_s = p.get_double("scenario.yaw_rate_rad_s", {-2.0, 2.0});
@@ -96,7 +97,7 @@ void submit(planning::CrawlPlanner& planner, const OperatorCommand& command, con
       status == planning::CommandStatus::kRejected ? runtime::LogLevel::kWarn : runtime::LogLevel::kInfo;
   runtime::log(level, "%s command '%s' (step %.3f m, speed %.3f m/s, yaw rate %.3f rad/s): %s in mode %s", origin,
                action_name(command.action), command.step_length_m, command.forward_speed_m_s, command.yaw_rate_rad_s,
-               planning::to_string(status), planning::to_string(planner.mode()));
+               planning::to_string(status), to_string(planner.mode()));
 }
 
 int planner_main(const runtime::CommandLine& command_line) {
@@ -178,44 +179,30 @@ int planner_main(const runtime::CommandLine& command_line) {
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
-    hal_reader.wait(20ms);
-    while (hal_reader.take(hal_msg)) {
-      const auto result = runtime::from_msg(hal_msg, hal);
-      if (!result.ok()) {
-        hal_rejects.reject(result, hal_msg.header().tick());
-        continue;
-      }
-      sync.offer<0>(hal.tick, hal);
-      newest_tick = hal.tick;
-      if (!next_tick) next_tick = hal.tick;
-    }
-    if (estimate_reader) {
-      while (estimate_reader->take(estimate_msg)) {
-        const auto result = runtime::from_msg(estimate_msg, base);
-        if (result.ok()) {
-          sync.offer<1>(base.tick, base);
-        } else {
-          base_rejects.reject(result, estimate_msg.header().tick());
-        }
-      }
+    // Sleep on the reader that holds the pending tick back (in lockstep the robot waits for it).
+    const bool base_missing = next_tick && *next_tick <= newest_tick && sync.first_missing(*next_tick) == 1;
+    if (base_missing && estimate_reader) {
+      estimate_reader->wait(20ms);
+    } else if (base_missing) {
+      truth_reader->wait(20ms);
     } else {
-      while (truth_reader->take(truth_msg)) {
-        const auto result = runtime::from_msg(truth_msg, truth);
-        if (result.ok()) {
-          sync.offer<1>(truth.tick, base_state_from_ground_truth(truth));
-        } else {
-          base_rejects.reject(result, truth_msg.header().tick());
-        }
-      }
+      hal_reader.wait(20ms);
     }
-    while (command_reader.take(command_msg)) {
-      const auto result = runtime::from_msg(command_msg, command);
-      if (result.ok()) {
-        submit(planner, command, "operator");
-      } else {
-        command_rejects.reject(result, command_msg.header().tick());
-      }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      sync.offer<0>(sample.tick, sample);
+      newest_tick = sample.tick;
+      if (!next_tick) next_tick = sample.tick;
+    });
+    if (estimate_reader) {
+      runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
+                     [&](const BaseState& sample) { sync.offer<1>(sample.tick, sample); });
+    } else {
+      runtime::drain(*truth_reader, truth_msg, truth, base_rejects, [&](const GroundTruth& sample) {
+        sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
+      });
     }
+    runtime::drain(command_reader, command_msg, command, command_rejects,
+                   [&](const OperatorCommand& sample) { submit(planner, sample, "operator"); });
     // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout.
     while (next_tick && *next_tick <= newest_tick) {
       const std::uint64_t k = *next_tick;
@@ -243,7 +230,7 @@ int planner_main(const runtime::CommandLine& command_line) {
                            static_cast<unsigned long long>(planner.steps_completed()));
         } else {
           GROOVE_LOG_INFO("tick %llu: %s -> %s (%llu steps, %.3f m)", static_cast<unsigned long long>(k),
-                          planning::to_string(last_mode), planning::to_string(planner.mode()),
+                          to_string(last_mode), to_string(planner.mode()),
                           static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled());
         }
         last_mode = planner.mode();

@@ -37,6 +37,7 @@ terrain:
   plane_min_spread_m: 0.005  # spread (standard deviation) below which footholds do not span a direction
   lateral_probe_m: 0.05      # when estimating: targets alternately 5 cm up and down each side's plane
   plane_sample_spacing_m: 0.01        # when estimating: a stance foot that moved 1 cm adds a sample
+  plane_sample_settle_s: 0.01         # when estimating: the planes start from the feet as loaded 10 ms into the stand-up
   prior_force_threshold_N: 50.0       # a side's contact force direction is the first prior above this
 scenario:
   step_length_m: 0.15        # step of --auto-start crawl

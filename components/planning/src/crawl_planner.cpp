@@ -83,19 +83,6 @@ const char* to_string(HaltReason reason) {
   return "unknown";
 }
 
-const char* to_string(PlannerMode mode) {
-  switch (mode) {
-    case PlannerMode::kIdle: return "idle";
-    case PlannerMode::kStandUp: return "stand-up";
-    case PlannerMode::kStand: return "stand";
-    case PlannerMode::kCrawl: return "crawl";
-    case PlannerMode::kStopping: return "stopping";
-    case PlannerMode::kSitDown: return "sit-down";
-    case PlannerMode::kHalted: return "halted";
-  }
-  return "unknown";
-}
-
 CrawlPlanner::CrawlPlanner(const model::Model& model, const model::JointMapSpec& joint_map)
     : kinematics_(model, joint_map) {
   configure(CrawlConfig{});
@@ -132,6 +119,8 @@ void CrawlPlanner::configure(const CrawlConfig& c, const sim::Terrain* terrain) 
           "must be in [3, 16]");
   require(finite_positive(c.plane_min_spread_m), "plane_min_spread_m", c.plane_min_spread_m, "must be > 0");
   require(finite_non_negative(c.lateral_probe_m), "lateral_probe_m", c.lateral_probe_m, "must be >= 0");
+  require(finite_non_negative(c.plane_sample_settle_s) && c.plane_sample_settle_s < c.stand_up_duration_s,
+          "plane_sample_settle_s", c.plane_sample_settle_s, "must be >= 0 and shorter than stand_up_duration_s");
   require(finite_positive(c.plane_sample_spacing_m), "plane_sample_spacing_m", c.plane_sample_spacing_m,
           "must be > 0");
   require(finite_positive(c.prior_force_threshold_N), "prior_force_threshold_N", c.prior_force_threshold_N,
@@ -157,6 +146,7 @@ void CrawlPlanner::reset() {
     steps_per_leg_[i] = 0;
   }
   for (auto& plane : planes_) plane.reset(config_.plane_window, config_.plane_min_spread_m);
+
   segment_ = PoseSegment{};
   measured_height_m_ = 0.0;
   gait_ = GaitFrame{};
@@ -215,7 +205,17 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
   kinematics_.update(base, hal);
   const bool usable = base.status != EstimatorStatus::kNotConverged;
   if (!usable && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) halt(HaltReason::kStateLost, t);
-  if (!terrain_ && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) sample_sliding_feet();
+  if (!terrain_ && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) {
+    // While the feet take the robot's weight their spheres sink into the terrain along its normal
+    // (millimetres): positions from then are no samples of the surface, so the planes start over
+    // from the loaded feet until the load has settled.
+    if (mode_ == PlannerMode::kStandUp && t - stand_up_t0_ < config_.plane_sample_settle_s) {
+      foothold_W_ = kinematics_.p_WF();
+      init_normals();
+    } else {
+      sample_sliding_feet();
+    }
+  }
 
   switch (mode_) {
     case PlannerMode::kIdle:
@@ -265,6 +265,7 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
 // ---- mode entries ------------------------------------------------------------------------------
 
 void CrawlPlanner::start_stand_up(double t) {
+  stand_up_t0_ = t;
   foothold_W_ = kinematics_.p_WF();
   for (auto& s : stance_) s = true;
   init_normals();

@@ -97,6 +97,7 @@
 #include "groove/planning/terrain_map.hpp"
 #include "groove/sim/terrain.hpp"
 #include "groove/types/hal.hpp"
+#include "groove/types/mode_names.hpp"
 #include "groove/types/state.hpp"
 
 namespace groove::planning {
@@ -139,6 +140,7 @@ struct CrawlConfig {
   double plane_min_spread_m = 0.005;       // spread below which footholds do not span a direction (> 0)
   double lateral_probe_m = 0.05;           // foothold offset up/down a side's plane when estimating (≥ 0)
   double plane_sample_spacing_m = 0.01;    // a stance foot that moved this far adds a sample (> 0)
+  double plane_sample_settle_s = 0.01;     // stand-up: the loaded feet start the planes after this [0, stand-up)
   double prior_force_threshold_N = 50.0;   // a side's force direction is a prior above this (> 0)
   // Scenario
   double stop_after_distance_m = 0.0;      // stop once the CoM is this far from the crawl's start (0: never)
@@ -161,7 +163,6 @@ enum class HaltReason : std::uint8_t {
 
 const char* to_string(CommandStatus status);
 const char* to_string(HaltReason reason);
-const char* to_string(PlannerMode mode);
 
 class CrawlPlanner {
  public:
@@ -258,6 +259,7 @@ class CrawlPlanner {
   FootFlags stance_{};
   std::array<int, kNumLegs> steps_per_leg_{};
   std::array<SidePlaneEstimator, 2> planes_{};  // left (LF, LH), right (RF, RH)
+  double stand_up_t0_ = 0.0;
   FootPositions last_sample_W_{};               // each foot's latest plane sample
 
   // Motion

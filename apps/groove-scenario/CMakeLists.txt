@@ -1,0 +1,1 @@
+groove_add_executable(groove-scenario SOURCES main.cpp DEPS groove::evaluation groove::runtime)

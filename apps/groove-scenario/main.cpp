@@ -1,0 +1,309 @@
+// groove-scenario: drives a simulated run and judges it as it goes. It requests the bridge's
+// activation at the first tick (the operator's step in a real start-up), feeds every sample of
+// sim/ground_truth, planner/reference, wbc/grf, wbc/command, hal/state and estimator/state to
+// the RunEvaluator (components/evaluation), prints a progress line, and ends the run when the
+// crawl is over (the planner is back in stand after crawling), the planner halted, the robot fell
+// or the sim time limit passed. At the end it prints the verdict against the limits of its
+// parameter file and writes it with the summary to --summary FILE. Simulation only.
+//
+// Exit 0 when the run ended (whatever the verdict) unless scenario.fail_on_limits is set, then
+// exit 1 when a limit is violated; exit 1 when the bridge never appears.
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "groove/evaluation/run_evaluator.hpp"
+#include "groove/runtime/command_line.hpp"
+#include "groove/runtime/conversions.hpp"
+#include "groove/runtime/heartbeat.hpp"
+#include "groove/runtime/log.hpp"
+#include "groove/runtime/pubsub.hpp"
+#include "groove/runtime/reject_counter.hpp"
+#include "groove/runtime/shutdown.hpp"
+#include "groove/types/mode_names.hpp"
+
+namespace {
+
+using namespace groove;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+struct Limits {
+  double min_distance_m = 0.0;
+  double max_stance_slip_m = 0.0;
+  double min_grf_inside_percent = 0.0;
+  std::int64_t max_qp_failures = 0;
+  double max_com_error_m = 0.0;
+  bool require_crawl_end = false;
+  double max_velocity_rmse_m_s = 0.0;
+  double max_height_error_m = 0.0;
+  double max_roll_pitch_error_deg = 0.0;
+  double max_drift_percent = 0.0;
+};
+
+struct ScenarioConfig {
+  evaluation::EvaluationConfig evaluation;
+  bool activate = true;
+  double time_limit_s = 0.0;
+  double end_hold_s = 0.0;
+  double progress_interval_s = 0.0;
+  double discovery_timeout_s = 0.0;
+  bool fail_on_limits = false;
+  Limits limits;
+};
+
+ScenarioConfig load_config(const runtime::Parameters& p) {
+  ScenarioConfig c;
+  c.evaluation.rate_hz = p.get_double("scenario.rate_hz", {1.0, 10000.0});
+  c.activate = p.get_bool("scenario.activate");
+  c.evaluation.settle_s = p.get_double("scenario.settle_s", {0.0, 60.0});
+  c.time_limit_s = p.get_double("scenario.time_limit_s", {0.1, 1e5});
+  c.end_hold_s = p.get_double("scenario.end_hold_s", {0.0, 60.0});
+  c.progress_interval_s = p.get_double("scenario.progress_interval_s", {0.1, 1e4});
+  c.discovery_timeout_s = p.get_double("scenario.discovery_timeout_s", {0.1, 600.0});
+  c.evaluation.fall_tilt_deg = p.get_double("scenario.fall_tilt_deg", {1.0, 90.0});
+  c.evaluation.fall_drop_m = p.get_double("scenario.fall_drop_m", {0.01, 2.0});
+  c.fail_on_limits = p.get_bool("scenario.fail_on_limits");
+  Limits& l = c.limits;
+  l.min_distance_m = p.get_double("limits.min_distance_m", {0.0, 1e3});
+  l.max_stance_slip_m = p.get_double("limits.max_stance_slip_m", {0.0, 10.0});
+  l.min_grf_inside_percent = p.get_double("limits.min_grf_inside_percent", {0.0, 100.0});
+  l.max_qp_failures = p.get_int("limits.max_qp_failures", 0, 1 << 30);
+  l.max_com_error_m = p.get_double("limits.max_com_error_m", {0.0, 10.0});
+  l.require_crawl_end = p.get_bool("limits.require_crawl_end");
+  l.max_velocity_rmse_m_s = p.get_double("limits.max_velocity_rmse_m_s", {0.0, 10.0});
+  l.max_height_error_m = p.get_double("limits.max_height_error_m", {0.0, 10.0});
+  l.max_roll_pitch_error_deg = p.get_double("limits.max_roll_pitch_error_deg", {0.0, 180.0});
+  l.max_drift_percent = p.get_double("limits.max_drift_percent", {0.0, 1e3});
+  p.require_all_used();
+  return c;
+}
+
+enum class EndReason { kRunning, kCrawlEnded, kHalted, kFell, kTimeLimit, kInterrupted };
+
+const char* to_string(EndReason reason) {
+  switch (reason) {
+    case EndReason::kRunning: return "running";
+    case EndReason::kCrawlEnded: return "crawl_ended";
+    case EndReason::kHalted: return "planner_halted";
+    case EndReason::kFell: return "fell";
+    case EndReason::kTimeLimit: return "time_limit";
+    case EndReason::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+std::string format(const char* name, double value, const char* relation, double limit) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s %.6g %s %.6g", name, value, relation, limit);
+  return text;
+}
+
+std::vector<std::string> violations(const evaluation::Summary& s, const Limits& l, EndReason end) {
+  std::vector<std::string> v;
+  if (s.ticks == 0) v.emplace_back("no ground truth received");
+  if (!s.finite) v.emplace_back("invalid samples received (NaN, Inf or out of range)");
+  if (s.fell) v.push_back(format("fell at sim time", s.fell_at_s, "s >", 0.0));
+  if (l.require_crawl_end && end != EndReason::kCrawlEnded) v.push_back(std::string("run ended by ") + to_string(end) + ", not by the end of the crawl");
+  if (s.distance_m < l.min_distance_m) v.push_back(format("distance_m", s.distance_m, "<", l.min_distance_m));
+  if (s.max_stance_slip_m > l.max_stance_slip_m) v.push_back(format("max_stance_slip_m", s.max_stance_slip_m, ">", l.max_stance_slip_m));
+  if (s.grf_inside_percent < l.min_grf_inside_percent) {
+    v.push_back(format("grf_inside_percent", s.grf_inside_percent, "<", l.min_grf_inside_percent));
+  }
+  if (s.qp_failures > static_cast<std::uint64_t>(l.max_qp_failures)) {
+    v.push_back(format("qp_failures", static_cast<double>(s.qp_failures), ">", static_cast<double>(l.max_qp_failures)));
+  }
+  if (s.max_com_error_m > l.max_com_error_m) v.push_back(format("max_com_error_m", s.max_com_error_m, ">", l.max_com_error_m));
+  if (s.has_estimator) {
+    if (s.estimator_ticks == 0) v.emplace_back("the estimator never converged");
+    if (s.velocity_rmse_m_s > l.max_velocity_rmse_m_s) {
+      v.push_back(format("velocity_rmse_m_s", s.velocity_rmse_m_s, ">", l.max_velocity_rmse_m_s));
+    }
+    if (s.max_height_error_m > l.max_height_error_m) v.push_back(format("max_height_error_m", s.max_height_error_m, ">", l.max_height_error_m));
+    if (s.max_roll_pitch_error_deg > l.max_roll_pitch_error_deg) {
+      v.push_back(format("max_roll_pitch_error_deg", s.max_roll_pitch_error_deg, ">", l.max_roll_pitch_error_deg));
+    }
+    if (s.horizontal_drift_percent > l.max_drift_percent) {
+      v.push_back(format("horizontal_drift_percent", s.horizontal_drift_percent, ">", l.max_drift_percent));
+    }
+  }
+  return v;
+}
+
+std::string verdict_json(const evaluation::Summary& summary, EndReason end, const std::vector<std::string>& failed,
+                         double wall_s) {
+  std::string json = "{\n\"end\": \"" + std::string(to_string(end)) + "\",\n\"passed\": " + (failed.empty() ? "true" : "false") +
+                     ",\n\"violations\": [";
+  for (std::size_t i = 0; i < failed.size(); ++i) json += (i ? ", \"" : "\"") + failed[i] + "\"";
+  char wall[64];
+  std::snprintf(wall, sizeof wall, "%.3f", wall_s);
+  json += "],\n\"wall_time_s\": " + std::string(wall) + ",\n\"summary\": " + evaluation::to_json(summary) + "}\n";
+  return json;
+}
+
+int scenario_main(const runtime::CommandLine& command_line) {
+  const auto parameters = command_line.parameters();
+  const ScenarioConfig config = load_config(parameters);
+  GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
+  const auto summary_file = command_line.value("summary");
+
+  runtime::Participant participant(command_line.dds_options(), "groove-scenario");
+  runtime::HeartbeatPublisher heartbeat(participant, "groove-scenario", 1.0 / config.evaluation.rate_hz);
+  runtime::Subscriber<msg::GroundTruth> truth_reader(participant, runtime::topics::kGroundTruth);
+  runtime::Subscriber<msg::PlannerReference> reference_reader(participant, runtime::topics::kPlannerReference);
+  runtime::Subscriber<msg::WbcGrf> grf_reader(participant, runtime::topics::kWbcGrf);
+  runtime::Subscriber<msg::WbcCommand> command_reader(participant, runtime::topics::kWbcCommand);
+  runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
+  runtime::Subscriber<msg::EstimatorState> estimate_reader(participant, runtime::topics::kEstimatorState);
+  runtime::Publisher<msg::ModeRequest> mode_writer(participant, runtime::topics::kSystemMode);
+  heartbeat.set_state(ProcessState::kReady);
+
+  // Discovery, in slices so that SIGINT/SIGTERM is honoured while waiting.
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(config.discovery_timeout_s));
+  const auto discovered = [&](auto&& matched) {
+    while (!matched(100ms)) {
+      if (runtime::shutdown_requested() || Clock::now() >= deadline) return false;
+    }
+    return true;
+  };
+  if (!discovered([&](auto slice) { return truth_reader.wait_for_publishers(1, slice); })) {
+    if (runtime::shutdown_requested()) return 0;
+    throw std::runtime_error("no sim/ground_truth publisher (a simulating groove-bridge) within " +
+                             std::to_string(config.discovery_timeout_s) + " s");
+  }
+  if (config.activate && !discovered([&](auto slice) { return mode_writer.wait_for_subscribers(1, slice); })) {
+    if (runtime::shutdown_requested()) return 0;
+    throw std::runtime_error("no system/mode reader (groove-bridge) within " + std::to_string(config.discovery_timeout_s) + " s");
+  }
+
+  evaluation::RunEvaluator evaluator(config.evaluation);
+  msg::GroundTruth truth_msg;
+  msg::PlannerReference reference_msg;
+  msg::WbcGrf grf_msg;
+  msg::WbcCommand command_msg;
+  msg::HalState hal_msg;
+  msg::EstimatorState estimate_msg;
+  GroundTruth truth;
+  PlannerReference reference;
+  GrfReport grf;
+  JointCommand command;
+  HalState hal;
+  BaseState estimate;
+  std::array<runtime::RejectCounter, 6> rejects{runtime::RejectCounter("sim/ground_truth"),
+                                                runtime::RejectCounter("planner/reference"),
+                                                runtime::RejectCounter("wbc/grf"), runtime::RejectCounter("wbc/command"),
+                                                runtime::RejectCounter("hal/state"),
+                                                runtime::RejectCounter("estimator/state")};
+
+  bool activated = !config.activate;
+  bool crawled = false;
+  std::optional<PlannerMode> mode;
+  std::uint64_t steps = 0;
+  FootFlags last_stance{true, true, true, true};
+  EndReason end = EndReason::kRunning, pending_end = EndReason::kRunning;
+  double end_at_s = 0.0, next_progress_s = 0.0;
+  const auto wall_start = Clock::now();
+  std::optional<Clock::time_point> first_truth_wall;
+  const auto since_start_ns = [&] { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - wall_start).count(); };
+
+  while (end == EndReason::kRunning) {
+    if (runtime::shutdown_requested()) {
+      end = EndReason::kInterrupted;
+      break;
+    }
+    truth_reader.wait(20ms);
+    runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& s) { evaluator.add_hal(s, since_start_ns()); });
+    runtime::drain(command_reader, command_msg, command, rejects[3],
+                   [&](const JointCommand& s) { evaluator.add_command(s, since_start_ns()); });
+    runtime::drain(grf_reader, grf_msg, grf, rejects[2], [&](const GrfReport& s) { evaluator.add_grf(s); });
+    runtime::drain(estimate_reader, estimate_msg, estimate, rejects[5], [&](const BaseState& s) { evaluator.add_estimate(s); });
+    runtime::drain(reference_reader, reference_msg, reference, rejects[1], [&](const PlannerReference& s) {
+      evaluator.add_reference(s);
+      if (s.mode == PlannerMode::kCrawl) crawled = true;
+      for (std::size_t i = 0; i < kNumLegs; ++i) steps += s.stance[i] && !last_stance[i] ? 1 : 0;
+      last_stance = s.stance;
+      if (mode != s.mode) {
+        GROOVE_LOG_INFO("tick %llu: planner mode %s", static_cast<unsigned long long>(s.tick), to_string(s.mode));
+        mode = s.mode;
+      }
+    });
+    runtime::drain(truth_reader, truth_msg, truth, rejects[0], [&](const GroundTruth& s) {
+      evaluator.add_truth(s);
+      if (!first_truth_wall) first_truth_wall = Clock::now();
+    });
+    if (!first_truth_wall) continue;
+    if (!activated) {
+      msg::ModeRequest request;
+      runtime::to_msg(ModeRequest::kActivate, request);
+      request.requester("groove-scenario");
+      request.reason("scenario start");
+      mode_writer.publish(request);
+      activated = true;
+      GROOVE_LOG_INFO("activation requested");
+    }
+    heartbeat.set_state(ProcessState::kRunning);
+    const double t = evaluator.sim_time_s();
+    heartbeat.set_last_tick(static_cast<std::uint64_t>(t * config.evaluation.rate_hz));
+    if (t >= next_progress_s) {
+      const double wall_s = std::chrono::duration<double>(Clock::now() - *first_truth_wall).count();
+      GROOVE_LOG_INFO("progress: sim %.1f s, distance %.3f m, %llu steps, real-time factor %.2f", t,
+                      evaluator.distance_m(), static_cast<unsigned long long>(steps), wall_s > 0.0 ? t / wall_s : 0.0);
+      next_progress_s += config.progress_interval_s;
+    }
+    if (evaluator.fell()) {
+      end = EndReason::kFell;
+    } else if (pending_end != EndReason::kRunning) {
+      if (t >= end_at_s) end = pending_end;
+    } else if (mode == PlannerMode::kHalted) {
+      pending_end = EndReason::kHalted;
+      end_at_s = t + config.end_hold_s;
+    } else if (crawled && mode == PlannerMode::kStand) {
+      pending_end = EndReason::kCrawlEnded;
+      end_at_s = t + config.end_hold_s;
+    } else if (t >= config.time_limit_s) {
+      end = EndReason::kTimeLimit;
+    }
+  }
+
+  for (const auto& counter : rejects) {
+    if (counter.count() > 0) evaluator.add_invalid();
+  }
+  const evaluation::Summary summary = evaluator.summary();
+  const auto failed = violations(summary, config.limits, end);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  GROOVE_LOG_INFO("run ended (%s) at sim %.3f s after %.1f s wall: distance %.3f m in %.1f s of crawl (%.4f m/s), "
+                  "%llu steps, fell %s, max stance slip %.2f mm (%s), GRFs inside %.3f %%, max CoM error %.1f mm",
+                  to_string(end), summary.sim_time_s, wall_s, summary.distance_m, summary.crawl_time_s,
+                  summary.average_speed_m_s, static_cast<unsigned long long>(summary.steps), summary.fell ? "yes" : "no",
+                  summary.max_stance_slip_m * 1e3, summary.max_slip_foot.c_str(), summary.grf_inside_percent,
+                  summary.max_com_error_m * 1e3);
+  if (summary.has_estimator) {
+    GROOVE_LOG_INFO("estimator: velocity RMSE %.4f m/s, height error %.1f mm, roll/pitch error %.3f deg, drift %.3f m "
+                    "(%.2f %%)", summary.velocity_rmse_m_s, summary.max_height_error_m * 1e3,
+                    summary.max_roll_pitch_error_deg, summary.horizontal_drift_m, summary.horizontal_drift_percent);
+  }
+  for (const auto& violation : failed) GROOVE_LOG_ERROR("limit violated: %s", violation.c_str());
+  if (failed.empty()) GROOVE_LOG_INFO("verdict: every limit holds");
+  const std::string json = verdict_json(summary, end, failed, wall_s);
+  if (summary_file) {
+    std::ofstream out(*summary_file);
+    out << json;
+    if (!out) throw std::runtime_error("cannot write " + *summary_file);
+  }
+  if (!summary_file) std::fputs(json.c_str(), stdout);
+  return config.fail_on_limits && !failed.empty() ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using groove::runtime::OptionKind;
+  return groove::runtime::run_main(
+      "groove-scenario", argc, argv, "groove-scenario --config FILE [--summary FILE] [options]",
+      {{"summary", OptionKind::kValue, "write the verdict and the run's summary (JSON) to FILE (default: stdout)"}},
+      scenario_main);
+}

@@ -1,0 +1,203 @@
+#pragma once
+// How a simulated run went, judged against the simulator's ground truth: the one definition of
+// every figure the multi-process tests assert on and groove-report prints. It is fed the samples
+// of a run in any interleaving (live from DDS, or from an MCAP recording) and pairs them by tick.
+//
+// Definitions (t counts from the first ground-truth sample; "judged" means t ≥ settle_s):
+// - distance: horizontal CoM displacement from the first to the last ground-truth sample;
+//   average speed = distance / the sim time the planner spent in crawl or stopping mode.
+// - fell: the base tilted more than fall_tilt_deg from level, or the CoM dropped more than
+//   fall_drop_m below its start height (sticky; the tick it happened is kept).
+// - stance-foot slip: a stance phase of a foot is a run of ground-truth ticks in contact. Its slip
+//   is |∫ v_slip dt| over the phase, v_slip the simulator's tangential velocity of the contact
+//   point: the net distance the contact point slid. (The foot centre is no slip measure: the foot
+//   sphere rolls as the leg turns over it.) The path ∫ |v_slip| dt is reported beside it. Only
+//   slip after settle_s counts (a phase that began earlier counts from then on); the last,
+//   unfinished phase of each foot counts too.
+// - GRFs inside the pyramids: a wbc/grf tick is inside when every stance foot's friction margin
+//   is ≥ −1e-6 N (the controller's own pyramid, from its μ); the percentage is over judged ticks
+//   whose QP was solved. The smallest margin is over the same ticks and feet.
+// - tracking: CoM error |p_WC − p_WC_ref| and orientation error angle(R_ref Rᵀ) over judged ticks
+//   whose planner mode is not idle, reference and truth of the same tick.
+// - estimator (when estimator/state samples were given, from the first converged one):
+//   velocity RMSE of the base linear velocity; largest base height error; largest roll/pitch
+//   error (the angle between the estimated and the true gravity direction in the base frame);
+//   horizontal drift = the change of the horizontal position error since the first converged
+//   tick, at the end, also as a percentage of the distance.
+// - feedback ratio: the share of joint torque that comes from feedback, over judged ticks:
+//   Σ |τ_fb| / Σ (|τ_ff| + |τ_fb|), summed over joints and ticks, with τ_ff the command's
+//   feed-forward torque and τ_fb = kp (q_des − q) + kd (qd_des − qd) its joint impedance part
+//   evaluated on the hal/state of the tick it answers.
+// - QP solve time (wbc/grf) and hal/state → wbc/command latency (receive times given by the
+//   caller, the same clock for both): median and 99th percentile. Wall-clock figures: not
+//   reproducible between runs, unlike everything else.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "groove/types/hal.hpp"
+#include "groove/types/state.hpp"
+
+namespace groove::evaluation {
+
+struct EvaluationConfig {
+  double rate_hz = 1000.0;      // HAL tick rate
+  double settle_s = 1.0;        // figures are judged from this sim time on
+  double fall_tilt_deg = 30.0;
+  double fall_drop_m = 0.15;
+};
+
+struct Percentiles {
+  std::uint64_t samples = 0;
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+
+struct Summary {
+  // Run
+  std::uint64_t ticks = 0;               // ground-truth samples
+  double sim_time_s = 0.0;
+  double crawl_time_s = 0.0;
+  double distance_m = 0.0;
+  double average_speed_m_s = 0.0;
+  std::uint64_t steps = 0;               // finished swing phases (touch-downs after a lift-off)
+  bool fell = false;
+  double fell_at_s = 0.0;
+  bool finite = true;                    // no sample failed validation
+  std::string final_planner_mode = "none";
+  // Contacts
+  std::uint64_t stance_phases = 0;
+  double max_stance_slip_m = 0.0;
+  double max_stance_slip_path_m = 0.0;
+  std::string max_slip_foot = "none";
+  double max_slip_at_s = 0.0;
+  // Forces
+  std::uint64_t grf_ticks = 0;
+  double grf_inside_percent = 0.0;
+  double min_friction_margin_N = 0.0;
+  std::uint64_t qp_failures = 0;         // ticks with a QP status other than optimal
+  // Tracking
+  double max_com_error_m = 0.0;
+  double max_com_error_at_s = 0.0;
+  double rms_com_error_m = 0.0;
+  double max_orientation_error_deg = 0.0;
+  // Estimator
+  bool has_estimator = false;
+  std::uint64_t estimator_ticks = 0;
+  double velocity_rmse_m_s = 0.0;
+  double max_height_error_m = 0.0;
+  double max_roll_pitch_error_deg = 0.0;
+  double horizontal_drift_m = 0.0;
+  double horizontal_drift_percent = 0.0;
+  // Torques
+  double feedback_ratio = 0.0;
+  std::uint64_t feedback_ticks = 0;
+  // Wall clock
+  Percentiles qp_solve_time_us;
+  Percentiles latency_us;
+};
+
+// One JSON object, fixed key order and number formats, so two identical runs print identical
+// text for every figure but the wall-clock ones.
+std::string to_json(const Summary& summary);
+
+class RunEvaluator {
+ public:
+  explicit RunEvaluator(const EvaluationConfig& config = {});
+
+  void add_truth(const GroundTruth& truth);
+  void add_reference(const PlannerReference& reference);
+  void add_grf(const GrfReport& grf);
+  void add_estimate(const BaseState& estimate);
+  // receive_ns: when the sample arrived (any clock, the same for both); nullopt: no latency.
+  void add_hal(const HalState& hal, std::optional<std::int64_t> receive_ns = std::nullopt);
+  void add_command(const JointCommand& command, std::optional<std::int64_t> receive_ns = std::nullopt);
+  // A sample that failed validation: the run is not finite.
+  void add_invalid() { finite_ = false; }
+
+  Summary summary() const;
+  bool fell() const { return fell_; }
+  double sim_time_s() const { return sim_time_s_; }
+  double distance_m() const;
+
+ private:
+  // Samples of the last kWindow ticks, to pair what arrives in any order by tick.
+  static constexpr std::size_t kWindow = 512;
+  template <typename T>
+  struct TickRing {
+    std::array<std::optional<T>, kWindow> slots{};
+    void put(std::uint64_t tick, const T& value) { slots[tick % kWindow] = value; }
+    const T* find(std::uint64_t tick, std::uint64_t (*tick_of)(const T&)) const {
+      const auto& slot = slots[tick % kWindow];
+      return slot && tick_of(*slot) == tick ? &*slot : nullptr;
+    }
+  };
+  struct StancePhase {
+    bool active = false;
+    bool judged = false;  // has ticks after settle_s
+    Eigen::Vector3d slip_W{Eigen::Vector3d::Zero()};
+    double path_m = 0.0;
+  };
+  struct HalSample {
+    std::uint64_t tick = 0;
+    JointVector q_rad{JointVector::Zero()};
+    JointVector qd_rad_s{JointVector::Zero()};
+    std::optional<std::int64_t> receive_ns;
+  };
+
+  bool judged(std::uint64_t tick) const;
+  double time_of(std::uint64_t tick) const;
+  void pair_reference(const PlannerReference& reference, const GroundTruth& truth);
+  void pair_estimate(const BaseState& estimate, const GroundTruth& truth);
+  void pair_command(const JointCommand& command, const HalSample& hal);
+  void close_phase(std::size_t foot, double t);
+
+  EvaluationConfig config_;
+  bool finite_ = true;
+  // Truth
+  bool started_ = false;
+  std::uint64_t first_tick_ = 0;
+  std::uint64_t truth_ticks_ = 0;
+  double sim_time_s_ = 0.0;
+  Eigen::Vector3d start_p_WC_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d last_p_WC_{Eigen::Vector3d::Zero()};
+  bool fell_ = false;
+  double fell_at_s_ = 0.0;
+  TickRing<GroundTruth> truths_;
+  std::array<StancePhase, kNumLegs> phases_{};
+  std::uint64_t stance_phases_ = 0;
+  double max_slip_m_ = 0.0, max_slip_path_m_ = 0.0, max_slip_at_s_ = 0.0;
+  int max_slip_foot_ = -1;
+  // Planner
+  TickRing<PlannerReference> references_;
+  std::uint64_t crawl_ticks_ = 0;
+  std::optional<PlannerMode> last_mode_;
+  FootFlags last_stance_{true, true, true, true};
+  std::uint64_t steps_ = 0;
+  double max_com_error_m_ = 0.0, max_com_error_at_s_ = 0.0, sum_sq_com_error_ = 0.0, max_orientation_error_rad_ = 0.0;
+  std::uint64_t tracking_ticks_ = 0;
+  // Controller
+  std::uint64_t grf_ticks_ = 0, grf_inside_ = 0, qp_failures_ = 0;
+  double min_margin_N_ = std::numeric_limits<double>::infinity();
+  std::vector<double> qp_solve_us_;
+  TickRing<HalSample> hals_;
+  TickRing<JointCommand> commands_;
+  double torque_ff_sum_ = 0.0, torque_fb_sum_ = 0.0;
+  std::uint64_t feedback_ticks_ = 0;
+  std::vector<double> latency_us_;
+  // Estimator
+  TickRing<BaseState> estimates_;
+  std::uint64_t estimator_ticks_ = 0;
+  double sum_sq_velocity_error_ = 0.0, max_height_error_m_ = 0.0, max_roll_pitch_error_rad_ = 0.0;
+  bool has_first_estimate_ = false;
+  Eigen::Vector2d first_xy_error_{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d last_xy_error_{Eigen::Vector2d::Zero()};
+  bool any_estimate_ = false;
+};
+
+}  // namespace groove::evaluation

@@ -1,0 +1,340 @@
+#include "groove/evaluation/run_evaluator.hpp"
+#include "groove/types/mode_names.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace groove::evaluation {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kMarginTolerance_N = 1e-6;
+
+template <typename T>
+std::uint64_t tick_of(const T& sample) {
+  return sample.tick;
+}
+
+Percentiles percentiles(std::vector<double> samples) {
+  Percentiles p;
+  p.samples = samples.size();
+  if (samples.empty()) return p;
+  std::sort(samples.begin(), samples.end());
+  const auto at = [&](double q) {
+    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(samples.size()))) - 1;
+    return samples[std::min(i, samples.size() - 1)];
+  };
+  p.median = at(0.5);
+  p.p99 = at(0.99);
+  p.max = samples.back();
+  return p;
+}
+
+double tilt_rad(const Eigen::Quaterniond& q_WB) {
+  const double cos_tilt = std::clamp((q_WB * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0);
+  return std::acos(cos_tilt);
+}
+
+}  // namespace
+
+RunEvaluator::RunEvaluator(const EvaluationConfig& config) : config_(config) {
+  if (!(config.rate_hz > 0.0) || !(config.settle_s >= 0.0) || !(config.fall_tilt_deg > 0.0) ||
+      !(config.fall_drop_m > 0.0)) {
+    throw std::invalid_argument("evaluation: rate_hz, fall_tilt_deg and fall_drop_m must be > 0, settle_s >= 0");
+  }
+  qp_solve_us_.reserve(1 << 16);
+  latency_us_.reserve(1 << 16);
+}
+
+double RunEvaluator::time_of(std::uint64_t tick) const {
+  return tick >= first_tick_ ? static_cast<double>(tick - first_tick_) / config_.rate_hz : 0.0;
+}
+
+bool RunEvaluator::judged(std::uint64_t tick) const { return started_ && time_of(tick) >= config_.settle_s; }
+
+double RunEvaluator::distance_m() const { return (last_p_WC_ - start_p_WC_).head<2>().norm(); }
+
+void RunEvaluator::add_truth(const GroundTruth& truth) {
+  if (!started_) {
+    started_ = true;
+    first_tick_ = truth.tick;
+    start_p_WC_ = truth.p_WC;
+  }
+  ++truth_ticks_;
+  const double t = time_of(truth.tick);
+  sim_time_s_ = std::max(sim_time_s_, t);
+  last_p_WC_ = truth.p_WC;
+  if (!fell_ && (tilt_rad(truth.q_WB) * kRadToDeg > config_.fall_tilt_deg ||
+                 start_p_WC_.z() - truth.p_WC.z() > config_.fall_drop_m)) {
+    fell_ = true;
+    fell_at_s_ = t;
+  }
+  const double dt = 1.0 / config_.rate_hz;
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    StancePhase& phase = phases_[i];
+    if (!truth.foot_contact[i]) {
+      if (phase.active) close_phase(i, t);
+      continue;
+    }
+    if (!phase.active) {
+      phase = StancePhase{};
+      phase.active = true;
+    }
+    if (t < config_.settle_s) continue;
+    phase.judged = true;
+    phase.slip_W += truth.v_slip_W[i] * dt;
+    phase.path_m += truth.v_slip_W[i].norm() * dt;
+  }
+  truths_.put(truth.tick, truth);
+  if (const PlannerReference* reference = references_.find(truth.tick, tick_of<PlannerReference>)) {
+    pair_reference(*reference, truth);
+  }
+  if (const BaseState* estimate = estimates_.find(truth.tick, tick_of<BaseState>)) pair_estimate(*estimate, truth);
+}
+
+void RunEvaluator::close_phase(std::size_t foot, double t) {
+  StancePhase& phase = phases_[foot];
+  phase.active = false;
+  if (!phase.judged) return;
+  ++stance_phases_;
+  const double slip = phase.slip_W.norm();
+  if (slip > max_slip_m_) {
+    max_slip_m_ = slip;
+    max_slip_foot_ = static_cast<int>(foot);
+    max_slip_at_s_ = t;
+  }
+  max_slip_path_m_ = std::max(max_slip_path_m_, phase.path_m);
+}
+
+void RunEvaluator::add_reference(const PlannerReference& reference) {
+  if (reference.mode == PlannerMode::kCrawl || reference.mode == PlannerMode::kStopping) ++crawl_ticks_;
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    if (reference.stance[i] && !last_stance_[i]) ++steps_;
+  }
+  last_stance_ = reference.stance;
+  last_mode_ = reference.mode;
+  references_.put(reference.tick, reference);
+  if (const GroundTruth* truth = truths_.find(reference.tick, tick_of<GroundTruth>)) pair_reference(reference, *truth);
+}
+
+void RunEvaluator::pair_reference(const PlannerReference& reference, const GroundTruth& truth) {
+  if (!judged(truth.tick) || reference.mode == PlannerMode::kIdle) return;
+  const double e_com = (truth.p_WC - reference.p_WC).norm();
+  const double e_rot = Eigen::AngleAxisd(reference.q_WB.toRotationMatrix() * truth.q_WB.toRotationMatrix().transpose()).angle();
+  if (e_com > max_com_error_m_) {
+    max_com_error_m_ = e_com;
+    max_com_error_at_s_ = time_of(truth.tick);
+  }
+  sum_sq_com_error_ += e_com * e_com;
+  max_orientation_error_rad_ = std::max(max_orientation_error_rad_, e_rot);
+  ++tracking_ticks_;
+}
+
+void RunEvaluator::add_grf(const GrfReport& grf) {
+  if (!judged(grf.tick) || grf.qp_status == QpStatus::kNotSolved) return;
+  qp_solve_us_.push_back(grf.qp_solve_time_us);
+  if (grf.qp_status != QpStatus::kOptimal) ++qp_failures_;
+  bool inside = true;
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    if (!grf.stance[i]) continue;
+    min_margin_N_ = std::min(min_margin_N_, grf.friction_margin_N[i]);
+    inside = inside && grf.friction_margin_N[i] >= -kMarginTolerance_N;
+  }
+  ++grf_ticks_;
+  if (inside) ++grf_inside_;
+}
+
+void RunEvaluator::add_estimate(const BaseState& estimate) {
+  any_estimate_ = true;
+  estimates_.put(estimate.tick, estimate);
+  if (const GroundTruth* truth = truths_.find(estimate.tick, tick_of<GroundTruth>)) pair_estimate(estimate, *truth);
+}
+
+void RunEvaluator::pair_estimate(const BaseState& estimate, const GroundTruth& truth) {
+  if (estimate.status == EstimatorStatus::kNotConverged) return;
+  const Eigen::Vector2d xy_error = (estimate.p_WB - truth.p_WB).head<2>();
+  if (!has_first_estimate_) {
+    has_first_estimate_ = true;
+    first_xy_error_ = xy_error;
+  }
+  last_xy_error_ = xy_error;
+  ++estimator_ticks_;
+  sum_sq_velocity_error_ += (estimate.v_WB - truth.v_WB).squaredNorm();
+  max_height_error_m_ = std::max(max_height_error_m_, std::abs(estimate.p_WB.z() - truth.p_WB.z()));
+  const Eigen::Vector3d g_est_B = estimate.q_WB.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d g_true_B = truth.q_WB.conjugate() * Eigen::Vector3d::UnitZ();
+  const double roll_pitch = std::atan2(g_est_B.cross(g_true_B).norm(), g_est_B.dot(g_true_B));
+  max_roll_pitch_error_rad_ = std::max(max_roll_pitch_error_rad_, roll_pitch);
+}
+
+void RunEvaluator::add_hal(const HalState& hal, std::optional<std::int64_t> receive_ns) {
+  HalSample sample;
+  sample.tick = hal.tick;
+  sample.q_rad = hal.q_rad;
+  sample.qd_rad_s = hal.qd_rad_s;
+  sample.receive_ns = receive_ns;
+  hals_.put(hal.tick, sample);
+  if (const JointCommand* command = commands_.find(hal.tick, tick_of<JointCommand>)) pair_command(*command, sample);
+}
+
+void RunEvaluator::add_command(const JointCommand& command, std::optional<std::int64_t> receive_ns) {
+  commands_.put(command.tick, command);
+  if (const HalSample* hal = hals_.find(command.tick, tick_of<HalSample>)) {
+    if (receive_ns && hal->receive_ns) {
+      latency_us_.push_back(static_cast<double>(*receive_ns - *hal->receive_ns) * 1e-3);
+    }
+    pair_command(command, *hal);
+  }
+}
+
+void RunEvaluator::pair_command(const JointCommand& command, const HalSample& hal) {
+  if (!judged(command.tick)) return;
+  const JointVector tau_fb = command.kp_Nm_rad.cwiseProduct(command.q_des_rad - hal.q_rad) +
+                             command.kd_Nm_s_rad.cwiseProduct(command.qd_des_rad_s - hal.qd_rad_s);
+  torque_fb_sum_ += tau_fb.cwiseAbs().sum();
+  torque_ff_sum_ += command.tau_ff_Nm.cwiseAbs().sum();
+  ++feedback_ticks_;
+}
+
+Summary RunEvaluator::summary() const {
+  Summary s;
+  s.ticks = truth_ticks_;
+  s.sim_time_s = sim_time_s_;
+  s.crawl_time_s = static_cast<double>(crawl_ticks_) / config_.rate_hz;
+  s.distance_m = distance_m();
+  s.average_speed_m_s = s.crawl_time_s > 0.0 ? s.distance_m / s.crawl_time_s : 0.0;
+  s.steps = steps_;
+  s.fell = fell_;
+  s.fell_at_s = fell_at_s_;
+  s.finite = finite_;
+  if (last_mode_) s.final_planner_mode = to_string(*last_mode_);
+
+  // The unfinished phases count as they stand.
+  std::uint64_t phases = stance_phases_;
+  double max_slip = max_slip_m_, max_path = max_slip_path_m_, max_at = max_slip_at_s_;
+  int max_foot = max_slip_foot_;
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    const StancePhase& phase = phases_[i];
+    if (!phase.active || !phase.judged) continue;
+    ++phases;
+    if (phase.slip_W.norm() > max_slip) {
+      max_slip = phase.slip_W.norm();
+      max_foot = static_cast<int>(i);
+      max_at = sim_time_s_;
+    }
+    max_path = std::max(max_path, phase.path_m);
+  }
+  s.stance_phases = phases;
+  s.max_stance_slip_m = max_slip;
+  s.max_stance_slip_path_m = max_path;
+  if (max_foot >= 0) s.max_slip_foot = std::string(kLegNames[static_cast<std::size_t>(max_foot)]);
+  s.max_slip_at_s = max_at;
+
+  s.grf_ticks = grf_ticks_;
+  s.grf_inside_percent = grf_ticks_ > 0 ? 100.0 * static_cast<double>(grf_inside_) / static_cast<double>(grf_ticks_) : 0.0;
+  s.min_friction_margin_N = grf_ticks_ > 0 ? min_margin_N_ : 0.0;
+  s.qp_failures = qp_failures_;
+
+  s.max_com_error_m = max_com_error_m_;
+  s.max_com_error_at_s = max_com_error_at_s_;
+  s.rms_com_error_m = tracking_ticks_ > 0 ? std::sqrt(sum_sq_com_error_ / static_cast<double>(tracking_ticks_)) : 0.0;
+  s.max_orientation_error_deg = max_orientation_error_rad_ * kRadToDeg;
+
+  s.has_estimator = any_estimate_;
+  s.estimator_ticks = estimator_ticks_;
+  if (estimator_ticks_ > 0) {
+    s.velocity_rmse_m_s = std::sqrt(sum_sq_velocity_error_ / static_cast<double>(estimator_ticks_));
+    s.max_height_error_m = max_height_error_m_;
+    s.max_roll_pitch_error_deg = max_roll_pitch_error_rad_ * kRadToDeg;
+    s.horizontal_drift_m = (last_xy_error_ - first_xy_error_).norm();
+    s.horizontal_drift_percent = s.distance_m > 0.0 ? 100.0 * s.horizontal_drift_m / s.distance_m : 0.0;
+  }
+
+  const double torque_total = torque_ff_sum_ + torque_fb_sum_;
+  s.feedback_ratio = torque_total > 0.0 ? torque_fb_sum_ / torque_total : 0.0;
+  s.feedback_ticks = feedback_ticks_;
+  s.qp_solve_time_us = percentiles(qp_solve_us_);
+  s.latency_us = percentiles(latency_us_);
+  return s;
+}
+
+namespace {
+
+class JsonObject {
+ public:
+  JsonObject& number(const char* key, double value, const char* format = "%.6f") {
+    char buffer[64];
+    if (std::isfinite(value)) {
+      std::snprintf(buffer, sizeof buffer, format, value);
+    } else {
+      std::snprintf(buffer, sizeof buffer, "null");
+    }
+    return raw(key, buffer);
+  }
+  JsonObject& integer(const char* key, std::uint64_t value) { return raw(key, std::to_string(value)); }
+  JsonObject& boolean(const char* key, bool value) { return raw(key, value ? "true" : "false"); }
+  JsonObject& string(const char* key, const std::string& value) { return raw(key, "\"" + value + "\""); }
+  JsonObject& object(const char* key, const std::string& json) { return raw(key, json); }
+  std::string close(const std::string& indent = "") const { return "{\n" + body_ + "\n" + indent + "}"; }
+
+ private:
+  JsonObject& raw(const char* key, const std::string& value) {
+    if (!body_.empty()) body_ += ",\n";
+    body_ += std::string("  ") + "\"" + key + "\": " + value;
+    return *this;
+  }
+  std::string body_;
+};
+
+std::string percentiles_json(const Percentiles& p) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "{\"samples\": %llu, \"median\": %.3f, \"p99\": %.3f, \"max\": %.3f}",
+                static_cast<unsigned long long>(p.samples), p.median, p.p99, p.max);
+  return buffer;
+}
+
+}  // namespace
+
+std::string to_json(const Summary& s) {
+  JsonObject json;
+  json.integer("ticks", s.ticks)
+      .number("sim_time_s", s.sim_time_s, "%.3f")
+      .number("crawl_time_s", s.crawl_time_s, "%.3f")
+      .number("distance_m", s.distance_m)
+      .number("average_speed_m_s", s.average_speed_m_s)
+      .integer("steps", s.steps)
+      .boolean("fell", s.fell)
+      .number("fell_at_s", s.fell_at_s, "%.3f")
+      .boolean("finite", s.finite)
+      .string("final_planner_mode", s.final_planner_mode)
+      .integer("stance_phases", s.stance_phases)
+      .number("max_stance_slip_m", s.max_stance_slip_m, "%.7f")
+      .number("max_stance_slip_path_m", s.max_stance_slip_path_m, "%.7f")
+      .string("max_slip_foot", s.max_slip_foot)
+      .number("max_slip_at_s", s.max_slip_at_s, "%.3f")
+      .integer("grf_ticks", s.grf_ticks)
+      .number("grf_inside_percent", s.grf_inside_percent, "%.4f")
+      .number("min_friction_margin_N", s.min_friction_margin_N, "%.4f")
+      .integer("qp_failures", s.qp_failures)
+      .number("max_com_error_m", s.max_com_error_m, "%.7f")
+      .number("max_com_error_at_s", s.max_com_error_at_s, "%.3f")
+      .number("rms_com_error_m", s.rms_com_error_m, "%.7f")
+      .number("max_orientation_error_deg", s.max_orientation_error_deg, "%.5f")
+      .boolean("has_estimator", s.has_estimator)
+      .integer("estimator_ticks", s.estimator_ticks)
+      .number("velocity_rmse_m_s", s.velocity_rmse_m_s, "%.6f")
+      .number("max_height_error_m", s.max_height_error_m, "%.7f")
+      .number("max_roll_pitch_error_deg", s.max_roll_pitch_error_deg, "%.5f")
+      .number("horizontal_drift_m", s.horizontal_drift_m, "%.6f")
+      .number("horizontal_drift_percent", s.horizontal_drift_percent, "%.4f")
+      .number("feedback_ratio", s.feedback_ratio, "%.5f")
+      .integer("feedback_ticks", s.feedback_ticks)
+      .object("qp_solve_time_us", percentiles_json(s.qp_solve_time_us))
+      .object("latency_hal_state_to_wbc_command_us", percentiles_json(s.latency_us));
+  return json.close() + "\n";
+}
+
+}  // namespace groove::evaluation

@@ -1,0 +1,21 @@
+#pragma once
+// Names of the planner's modes, as logs, reports and summaries print them.
+
+#include "groove/types/state.hpp"
+
+namespace groove {
+
+constexpr const char* to_string(PlannerMode mode) {
+  switch (mode) {
+    case PlannerMode::kIdle: return "idle";
+    case PlannerMode::kStandUp: return "stand-up";
+    case PlannerMode::kStand: return "stand";
+    case PlannerMode::kCrawl: return "crawl";
+    case PlannerMode::kStopping: return "stopping";
+    case PlannerMode::kSitDown: return "sit-down";
+    case PlannerMode::kHalted: return "halted";
+  }
+  return "unknown";
+}
+
+}  // namespace groove
