@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev libqhull-dev
   # Node.js runs the independent MCAP reader (@mcap/core, from the npm registry) in one test
   nodejs
+  python3-matplotlib  # groove-report draws its plots with it (apps/groove-report/plots.py)
 )
 
 missing=()

@@ -82,6 +82,13 @@ int bridge_main(const runtime::CommandLine& command_line) {
   GROOVE_LOG_INFO("driver sim, clock %s, %.1f Hz, start %s, watchdog %u ticks, terrain of %d surfaces",
                   clock_name.c_str(), config.rate_hz, bridge::to_string(config.start), config.safety.watchdog_ticks,
                   config.sim.terrain.size());
+  const sim::InitialPose& start = config.sim.initial_pose;
+  const Eigen::Vector3d rpy_deg = start.rpy_rad * 180.0 / M_PI;
+  const JointVector& q0 = start.q_rad;
+  GROOVE_LOG_INFO("start pose on the terrain: base roll %.2f pitch %.2f yaw %.2f deg; joints (rad) LF %.4f %.4f %.4f, "
+                  "RF %.4f %.4f %.4f, LH %.4f %.4f %.4f, RH %.4f %.4f %.4f",
+                  rpy_deg.x(), rpy_deg.y(), rpy_deg.z(), q0[0], q0[1], q0[2], q0[3], q0[4], q0[5], q0[6], q0[7], q0[8],
+                  q0[9], q0[10], q0[11]);
 
   sim::SimDriver driver(loaded.model, loaded.joint_map, config.sim);
   if (driver.configure({period_s, ""}) != driver::DriverStatus::kOk ||

@@ -58,15 +58,26 @@ sim:
     gyro_stddev_rad_s: [0.0, 0.0, 0.0]
     accel_bias_m_s2: [0.0, 0.0, 0.0]
     accel_stddev_m_s2: [0.0, 0.0, 0.0]
-  poses:                        # joints in project order LF RF LH RH x HAA HFE KFE; the base height
-    standing:                   # is computed so that the feet touch the terrain (+ clearance_m)
+  # Joints in project order LF RF LH RH x HAA HFE KFE, for flat ground. Every foot is put on the
+  # terrain (apps/groove-bridge/include/groove/bridge/start_pose.hpp): the base tilts by
+  # terrain_tilt_fraction of the support plane's inclination, each foot moves vertically onto the
+  # terrain and the leg IK gives the joints; the base height makes the feet touch (+ clearance_m).
+  # Flat ground and the symmetric V-groove keep these joints and orientation exactly.
+  poses:
+    standing:
       # FACTS.md 5.1: HAA -0.2, HFE +-0.75, KFE -+1.5; base 0.5957 m above flat ground
       joints_rad: [-0.2, 0.75, -1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, -0.75, 1.5]
       rpy_deg: [0.0, 0.0, 0.0]
       xy_m: [0.0, 0.0]
       clearance_m: 0.0
+      # 0.5: on the 30° incline the base pitches 15° nose-up. Level (0) the hind feet are out of
+      # reach; parallel (1) the vertical through the CoM falls 0.26 m behind the middle of the
+      # feet (the hind legs carry ~90 %). At 0.5 it is 0.14 m behind and every joint stays
+      # >= 0.3 rad inside its range.
+      terrain_tilt_fraction: 0.5
     resting:                    # legs folded, feet on the ground; the joints are damped until activated
       joints_rad: [-0.2, 1.1, -2.35, -0.2, 1.1, -2.35, -0.2, -1.1, 2.35, -0.2, -1.1, 2.35]
       rpy_deg: [0.0, 0.0, 0.0]
       xy_m: [0.0, 0.0]
       clearance_m: 0.0
+      terrain_tilt_fraction: 1.0  # the trunk lies parallel to the ground, the folded legs unchanged

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "groove/bridge/start_pose.hpp"
 #include "groove/model/urdf.hpp"
 #include "groove/sim/disturbance_yaml.hpp"
 #include "groove/sim/terrain_yaml.hpp"
@@ -23,14 +24,17 @@ JointVector joint_vector(const Parameters& p, const std::string& key, Range rang
   return Eigen::Map<const JointVector>(values.data());
 }
 
-sim::InitialPose pose(const Parameters& p, const std::string& prefix) {
+// A pose of the file with its feet placed on the terrain (start_pose.hpp).
+sim::InitialPose pose(const Parameters& p, const std::string& prefix, const model::Model& model,
+                      const model::JointMap& map, const sim::Terrain& terrain) {
   sim::InitialPose pose;
   pose.q_rad = joint_vector(p, prefix + ".joints_rad", {-10.0, 10.0});
   pose.rpy_rad = p.get_vector3(prefix + ".rpy_deg", {-180.0, 180.0}) * kDegToRad;
   const std::vector<double> xy = p.get_doubles(prefix + ".xy_m", 2, {-1e3, 1e3});
   pose.p_WB_xy_m = Eigen::Vector2d(xy[0], xy[1]);
   pose.clearance_m = p.get_double(prefix + ".clearance_m", {0.0, 10.0});
-  return pose;
+  const double tilt_fraction = p.get_double(prefix + ".terrain_tilt_fraction", {0.0, 1.0});
+  return place_on_terrain(model, map, terrain, pose, tilt_fraction, p.source() + ": " + prefix);
 }
 
 sim::ContactParameters contact(const Parameters& p) {
@@ -155,8 +159,8 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   sim.tolerances.anchor_m = p.get_double("sim.tolerances.anchor_m", {1e-16, 1.0});
   sim.rk4_step_s = p.get_double("sim.rk4_step_s", {0.0, 1.0});
   noise(p, sim);
-  const sim::InitialPose standing = pose(p, "sim.poses.standing");
-  const sim::InitialPose resting = pose(p, "sim.poses.resting");
+  const sim::InitialPose standing = pose(p, "sim.poses.standing", out.model, map, sim.terrain);
+  const sim::InitialPose resting = pose(p, "sim.poses.resting", out.model, map, sim.terrain);
   c.standing_q_rad = standing.q_rad;
   c.resting_q_rad = resting.q_rad;
   sim.initial_pose = c.start == StartPose::kStanding ? standing : resting;

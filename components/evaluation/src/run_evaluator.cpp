@@ -62,13 +62,14 @@ void RunEvaluator::add_truth(const GroundTruth& truth) {
     started_ = true;
     first_tick_ = truth.tick;
     start_p_WC_ = truth.p_WC;
+    expected_com_height_m_ = truth.p_WC.z();
   }
   ++truth_ticks_;
   const double t = time_of(truth.tick);
   sim_time_s_ = std::max(sim_time_s_, t);
   last_p_WC_ = truth.p_WC;
   if (!fell_ && (tilt_rad(truth.q_WB) * kRadToDeg > config_.fall_tilt_deg ||
-                 start_p_WC_.z() - truth.p_WC.z() > config_.fall_drop_m)) {
+                 expected_com_height_m_ - truth.p_WC.z() > config_.fall_drop_m)) {
     fell_ = true;
     fell_at_s_ = t;
   }
@@ -121,7 +122,9 @@ void RunEvaluator::add_reference(const PlannerReference& reference) {
 }
 
 void RunEvaluator::pair_reference(const PlannerReference& reference, const GroundTruth& truth) {
-  if (!judged(truth.tick) || reference.mode == PlannerMode::kIdle) return;
+  if (reference.mode == PlannerMode::kIdle) return;
+  expected_com_height_m_ = reference.p_WC.z();
+  if (!judged(truth.tick)) return;
   const double e_com = (truth.p_WC - reference.p_WC).norm();
   const double e_rot = Eigen::AngleAxisd(reference.q_WB.toRotationMatrix() * truth.q_WB.toRotationMatrix().transpose()).angle();
   if (e_com > max_com_error_m_) {
@@ -155,15 +158,15 @@ void RunEvaluator::add_estimate(const BaseState& estimate) {
 
 void RunEvaluator::pair_estimate(const BaseState& estimate, const GroundTruth& truth) {
   if (estimate.status == EstimatorStatus::kNotConverged) return;
-  const Eigen::Vector2d xy_error = (estimate.p_WB - truth.p_WB).head<2>();
+  const Eigen::Vector3d position_error = estimate.p_WB - truth.p_WB;
   if (!has_first_estimate_) {
     has_first_estimate_ = true;
-    first_xy_error_ = xy_error;
+    first_position_error_ = position_error;
   }
-  last_xy_error_ = xy_error;
+  last_position_error_ = position_error;
   ++estimator_ticks_;
   sum_sq_velocity_error_ += (estimate.v_WB - truth.v_WB).squaredNorm();
-  max_height_error_m_ = std::max(max_height_error_m_, std::abs(estimate.p_WB.z() - truth.p_WB.z()));
+  max_height_error_m_ = std::max(max_height_error_m_, std::abs(position_error.z() - first_position_error_.z()));
   const Eigen::Vector3d g_est_B = estimate.q_WB.conjugate() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d g_true_B = truth.q_WB.conjugate() * Eigen::Vector3d::UnitZ();
   const double roll_pitch = std::atan2(g_est_B.cross(g_true_B).norm(), g_est_B.dot(g_true_B));
@@ -249,7 +252,7 @@ Summary RunEvaluator::summary() const {
     s.velocity_rmse_m_s = std::sqrt(sum_sq_velocity_error_ / static_cast<double>(estimator_ticks_));
     s.max_height_error_m = max_height_error_m_;
     s.max_roll_pitch_error_deg = max_roll_pitch_error_rad_ * kRadToDeg;
-    s.horizontal_drift_m = (last_xy_error_ - first_xy_error_).norm();
+    s.horizontal_drift_m = (last_position_error_ - first_position_error_).head<2>().norm();
     s.horizontal_drift_percent = s.distance_m > 0.0 ? 100.0 * s.horizontal_drift_m / s.distance_m : 0.0;
   }
 

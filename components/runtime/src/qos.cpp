@@ -17,7 +17,9 @@ struct ClassQos {
 
 ClassQos class_qos(QosClass qos_class) {
   switch (qos_class) {
-    case QosClass::kControlStream: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
+    // 256 ticks of history: observers that are not in the lockstep loop (recorder, scenario
+    // judge) may fall a quarter second behind on a loaded machine without losing a sample.
+    case QosClass::kControlStream: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 256};
     case QosClass::kStatus: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 4};
     case QosClass::kRequest: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 16};
     case QosClass::kLatched: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};

@@ -106,19 +106,10 @@ std::vector<double> RobotPlant::make_state(const Eigen::VectorXd& q, const Eigen
 
 double RobotPlant::touchdown_shift_m(const Eigen::VectorXd& q) {
   model::forward_kinematics(model_, data_, q);
-  const auto& spheres = model_.collision_spheres();
-  const Terrain& terrain = contact_.terrain();
   double shift = -std::numeric_limits<double>::infinity();
-  for (const model::CollisionSphere& sphere : spheres) {
+  for (const model::CollisionSphere& sphere : model_.collision_spheres()) {
     const Eigen::Vector3d c_W = data_.X_WB[static_cast<std::size_t>(sphere.body)].transform_point(sphere.p_BS);
-    for (const Surface& surface : terrain.surfaces()) {
-      // A vertical shift cannot bring a sphere onto a vertical surface.
-      if (surface.n_W.z() < 1e-9) continue;
-      const double needed = (sphere.radius - surface.signed_distance(c_W)) / surface.n_W.z();
-      const Eigen::Vector3d c_shifted = c_W + Eigen::Vector3d(0.0, 0.0, needed);
-      if (!surface.bounds_W.contains(c_shifted - sphere.radius * surface.n_W)) continue;
-      shift = std::max(shift, needed);
-    }
+    shift = std::max(shift, contact_.terrain().touchdown_lift_m(c_W, sphere.radius));
   }
   return std::isfinite(shift) ? shift : 0.0;
 }

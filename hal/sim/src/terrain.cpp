@@ -105,6 +105,19 @@ void Terrain::contacts(const Eigen::Vector3d& c_W, double radius_m, SphereContac
   }
 }
 
+double Terrain::touchdown_lift_m(const Eigen::Vector3d& c_W, double radius_m) const {
+  double lift = -std::numeric_limits<double>::infinity();
+  for (const Surface& surface : surfaces_) {
+    // A vertical shift cannot bring a sphere onto a vertical surface.
+    if (surface.n_W.z() < 1e-9) continue;
+    const double needed = (radius_m - surface.signed_distance(c_W)) / surface.n_W.z();
+    const Eigen::Vector3d c_lifted = c_W + Eigen::Vector3d(0.0, 0.0, needed);
+    if (!surface.bounds_W.contains(c_lifted - radius_m * surface.n_W)) continue;
+    lift = std::max(lift, needed);
+  }
+  return lift;
+}
+
 Surface make_flat(std::string name, double height_m, double mu, const Eigen::AlignedBox3d& bounds_W) {
   return Surface::plane(std::move(name), Eigen::Vector3d(0.0, 0.0, height_m),
                         Eigen::Vector3d::UnitZ(), mu, bounds_W);

@@ -1,5 +1,6 @@
 // The Step 5 stand test's test-side process: plays the planner with a constant stand reference
-// (the CoM and level base the robot starts with, all four feet in stance, each foot's contact
+// (the CoM and base orientation the robot starts with: level on flat ground and in the groove,
+// pitched on an incline by the bridge's start pose; all four feet in stance, each foot's contact
 // normal from the terrain file, the controller's μ), activates the bridge, optionally pushes the
 // base, and judges the run from sim/ground_truth and wbc/grf:
 //   CoM error, base orientation error (after the settle time, and at the end after a push),
@@ -98,12 +99,12 @@ int stand_main(const runtime::CommandLine& cl) {
         started = true;
         first_tick = truth.tick;
         reference.p_WC = truth.p_WC;
-        // Level base with the start yaw.
-        const Eigen::Vector3d x = truth.q_WB.toRotationMatrix().col(0);
-        reference.q_WB = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ());
+        reference.q_WB = truth.q_WB;
         for (std::size_t i = 0; i < kNumLegs; ++i) {
           sim::SphereContacts contacts;
-          terrain.contacts(truth.p_WF[i], kFootRadius + 0.01, contacts);
+          // The bridge's start pose puts every foot on the terrain; 1 mm leaves room for the
+          // ticks that may pass before this process sees its first sample.
+          terrain.contacts(truth.p_WF[i], kFootRadius + 0.001, contacts);
           if (contacts.count == 0) throw std::runtime_error("foot " + std::to_string(i) + " is not on the terrain at start");
           reference.n_W[i] = contacts.contacts[0].n_W;
           reference.mu[i] = mu;
@@ -156,7 +157,7 @@ int stand_main(const runtime::CommandLine& cl) {
                   reference.p_WC.x(), reference.p_WC.y(), reference.p_WC.z(), truth.p_WC.x(), truth.p_WC.y(),
                   truth.p_WC.z(), grf.desired_wrench[2], grf.achieved_wrench[2]);
   const double inside = grf_samples > 0 ? 100.0 * static_cast<double>(grf_inside) / static_cast<double>(grf_samples) : 0.0;
-  std::printf("{\"com_error_m\": %.6f, \"orientation_error_deg\": %.4f, \"slip_m\": %.6f, \"grf_inside_percent\": %.3f, "
+  std::printf("{\"com_error_m\": %.6f, \"orientation_error_deg\": %.4f, \"slip_m\": %.3e, \"grf_inside_percent\": %.3f, "
               "\"grf_samples\": %llu, \"push_peak_com_error_m\": %.6f, \"final_com_error_m\": %.6f, \"final_orientation_error_deg\": %.4f, \"finite\": %s}\n",
               com_error, orientation_error * 180.0 / M_PI, slip, inside, static_cast<unsigned long long>(grf_samples),
               push_peak_com_error, final_com_error, final_orientation_error * 180.0 / M_PI, finite ? "true" : "false");

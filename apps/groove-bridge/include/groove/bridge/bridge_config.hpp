@@ -14,7 +14,8 @@
 //                                  wbc/command writer is matched
 //   bridge.status_rate_hz          hal/status publication rate
 //   bridge.start                   resting | standing
-//   sim.*                          the simulated plant (see deploy/config/bridge.yaml)
+//   sim.*                          the simulated plant (see deploy/config/bridge.yaml); each pose
+//                                  sim.poses.* is placed with every foot on the terrain (start_pose.hpp)
 // safety.yaml: safety.* (damping, watchdog timeout, soft limits, gain bounds); torque, position
 // and velocity limits come from the URDF (<limit effort lower upper velocity>).
 
@@ -43,6 +44,7 @@ struct BridgeConfig {
   driver::SafetyConfig safety;
   double watchdog_timeout_s = 0.0;
   sim::SimConfig sim;                 // initial_pose is the one `start` selects
+  // The joints of the two poses as placed on sim.terrain (the file's on flat ground).
   JointVector standing_q_rad{JointVector::Zero()};
   JointVector resting_q_rad{JointVector::Zero()};
 };

@@ -7,7 +7,9 @@
 // - distance: horizontal CoM displacement from the first to the last ground-truth sample;
 //   average speed = distance / the sim time the planner spent in crawl or stopping mode.
 // - fell: the base tilted more than fall_tilt_deg from level, or the CoM dropped more than
-//   fall_drop_m below its start height (sticky; the tick it happened is kept).
+//   fall_drop_m below the height the planner asked for (its latest reference paired with the
+//   truth of the same tick; before any, the start height), so a planned sit-down is no fall
+//   (sticky; the time it happened is kept).
 // - stance-foot slip: a stance phase of a foot is a run of ground-truth ticks in contact. Its slip
 //   is |∫ v_slip dt| over the phase, v_slip the simulator's tangential velocity of the contact
 //   point: the net distance the contact point slid. (The foot centre is no slip measure: the foot
@@ -19,11 +21,12 @@
 //   whose QP was solved. The smallest margin is over the same ticks and feet.
 // - tracking: CoM error |p_WC − p_WC_ref| and orientation error angle(R_ref Rᵀ) over judged ticks
 //   whose planner mode is not idle, reference and truth of the same tick.
-// - estimator (when estimator/state samples were given, from the first converged one):
-//   velocity RMSE of the base linear velocity; largest base height error; largest roll/pitch
-//   error (the angle between the estimated and the true gravity direction in the base frame);
-//   horizontal drift = the change of the horizontal position error since the first converged
-//   tick, at the end, also as a percentage of the distance.
+// - estimator (when estimator/state samples were given, from the first converged one): the
+//   estimator's world frame is where it says the robot started, so positions are compared after
+//   removing the position error of the first converged tick (as odometry is evaluated). Velocity
+//   RMSE of the base linear velocity; largest base height error; largest roll/pitch error (the
+//   angle between the estimated and the true gravity direction in the base frame); horizontal
+//   drift = the horizontal position error at the end, also as a percentage of the distance.
 // - feedback ratio: the share of joint torque that comes from feedback, over judged ticks:
 //   Σ |τ_fb| / Σ (|τ_ff| + |τ_fb|), summed over joints and ticks, with τ_ff the command's
 //   feed-forward torque and τ_fb = kp (q_des − q) + kd (qd_des − qd) its joint impedance part
@@ -166,6 +169,7 @@ class RunEvaluator {
   double sim_time_s_ = 0.0;
   Eigen::Vector3d start_p_WC_{Eigen::Vector3d::Zero()};
   Eigen::Vector3d last_p_WC_{Eigen::Vector3d::Zero()};
+  double expected_com_height_m_ = 0.0;
   bool fell_ = false;
   double fell_at_s_ = 0.0;
   TickRing<GroundTruth> truths_;
@@ -195,8 +199,8 @@ class RunEvaluator {
   std::uint64_t estimator_ticks_ = 0;
   double sum_sq_velocity_error_ = 0.0, max_height_error_m_ = 0.0, max_roll_pitch_error_rad_ = 0.0;
   bool has_first_estimate_ = false;
-  Eigen::Vector2d first_xy_error_{Eigen::Vector2d::Zero()};
-  Eigen::Vector2d last_xy_error_{Eigen::Vector2d::Zero()};
+  Eigen::Vector3d first_position_error_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d last_position_error_{Eigen::Vector3d::Zero()};
   bool any_estimate_ = false;
 };
 

@@ -120,6 +120,11 @@ class Terrain {
   // All contacts of the sphere, deepest first, at most SphereContacts::kMaxContacts (the
   // deepest are kept). Allocation-free.
   void contacts(const Eigen::Vector3d& c_W, double radius_m, SphereContacts& out) const;
+  // The vertical lift (world z, m; negative: a drop) that brings the sphere (centre c_W, radius)
+  // into touch with the terrain from above: the largest over the surfaces it can land on (not
+  // vertical, the contact point after the lift within bounds), so that it then penetrates none
+  // of them. −inf if it lands on no surface. Allocation-free.
+  double touchdown_lift_m(const Eigen::Vector3d& c_W, double radius_m) const;
 
  private:
   std::vector<Surface> surfaces_;
