@@ -1,31 +1,56 @@
 #!/usr/bin/env bash
-# `make demo`: the main job of groove as it stands. Until the V-groove walk exists (Step 9), this
-# runs (1) the two-process DDS exchange of the per-tick chain — a hal/state publisher in lockstep
-# with a wbc/command answerer, 10,000 ticks each way — over shared memory and over UDP loopback,
-# and (2) the simulated HyQ standing 10 s inside the 50° V-groove (μ_true 0.7) under the
-# whole-body controller (μ 0.5), bridge and controller as separate processes in lockstep, with a
-# constant stand reference, and says what each showed. Output goes to BUILD_DIR/demo/.
+# `make demo`: the V-groove walk. groove-launch runs deploy/launch/vgroove.yaml — recorder,
+# estimator, planner, whole-body controller, scenario judge and the simulated HyQ, each its own
+# process over Fast DDS on the localhost-only profile, in lockstep — prints the scenario's
+# progress, and groove-report writes the summary, the plots and report.html. Everything goes to
+# BUILD_DIR/demo/ (the previous demo's folder is replaced). Extra arguments go to groove-launch
+# (e.g. --set sim.wall_angle_deg=55).
 set -euo pipefail
 build_dir=${1:-build}
+shift || true
 root=$(cd "$(dirname "$0")/.." && pwd)
 out="$root/$build_dir/demo"
+rm -rf "$out"
 mkdir -p "$out"
 
-for profile in groove_shm groove_udp_loopback; do
-  mkdir -p "$out/$profile"
-  (cd "$out/$profile" && "$root/tests/multiprocess/exchange/run_exchange.sh" \
-      "$root/$build_dir/bin/groove-exchange" "$root/deploy/config/exchange.yaml" "$profile" 42) > "$out/$profile/run.log" 2>&1 \
-    || { cat "$out/$profile/run.log"; echo "demo: the exchange over $profile FAILED"; exit 1; }
-  summary=$(grep -o 'exchange ok: 10000 hal/state sent.*' "$out/$profile/state.log")
-  echo "demo: $profile: $summary"
-done
-echo "demo: two separate processes exchanged 10,000 lockstep ticks each way over each transport,"
-echo "      every sample once, in order and bit-exact"
+echo "demo: HyQ crawls 2.5 m inside a V-groove of two 50° walls (μ_true 0.7, controller μ 0.5),"
+echo "      wall normals estimated from the footholds, base state from the estimator;"
+echo "      six processes in lockstep (logs in $out/)"
+status=0
+"$root/$build_dir/bin/groove-launch" "$root/deploy/launch/vgroove.yaml" --domain "${GROOVE_DEMO_DOMAIN:-42}" \
+    --out "$out" "$@" > "$out/launch.log" 2>&1 &
+launch_pid=$!
+trap 'kill -INT $launch_pid 2>/dev/null; wait $launch_pid' INT TERM
+# Follow the run: the scenario's progress and verdict, and any error of any process.
+tail -n +1 -f "$out/launch.log" --pid=$launch_pid 2>/dev/null |
+  grep --line-buffered -E '\[scenario\].*(progress|run ended|verdict|limit violated|estimator:)|ERROR|required process' |
+  sed -u -E 's/^\[scenario\] [0-9T:.Z-]+ groove-scenario (INFO|ERROR) +/demo: /' || true
+wait $launch_pid || status=$?
+if [ $status -ne 0 ]; then
+  tail -n 30 "$out/launch.log"
+  echo "demo: the launch FAILED (exit $status); logs in $out/"
+  exit $status
+fi
 
-mkdir -p "$out/vgroove_stand"
-(cd "$out/vgroove_stand" && "$root/tests/multiprocess/wbc/run_stand.sh" "$root/$build_dir/bin" "$root/$build_dir/tests" \
-    "$root/deploy/config" terrain_vgroove50.yaml 42 --duration-s 10 --mu 0.5) > "$out/vgroove_stand/run.log" 2>&1 \
-  || { cat "$out/vgroove_stand/run.log"; echo "demo: the V-groove stand FAILED"; exit 1; }
-echo "demo: HyQ standing 10 s in the 50° V-groove (groove-bridge + groove-wbc, lockstep):"
-echo "      $(grep -o '{.*}' "$out/vgroove_stand/check.log")"
-echo "demo: logs in $out/"
+python3 - "$out" <<'EOF'
+import json, sys
+out = sys.argv[1]
+verdict = json.load(open(f"{out}/scenario.json"))
+s = json.load(open(f"{out}/summary.json"))
+print(f"demo: summary ({out}/summary.json)")
+print(f"  walked {s['distance_m']:.3f} m in {s['crawl_time_s']:.1f} s of crawl ({s['average_speed_m_s']:.4f} m/s), "
+      f"{s['steps']} steps; sim {s['sim_time_s']:.1f} s, wall {verdict['wall_time_s']:.1f} s; fell: {s['fell']}")
+print(f"  stance-foot slip: max {s['max_stance_slip_m'] * 1e3:.2f} mm per stance phase ({s['stance_phases']} phases)")
+print(f"  desired GRFs inside the controller's pyramids: {s['grf_inside_percent']:.2f} % of {s['grf_ticks']} ticks; "
+      f"smallest margin {s['min_friction_margin_N']:.2f} N")
+print(f"  CoM tracking: max {s['max_com_error_m'] * 1e3:.1f} mm, RMS {s['rms_com_error_m'] * 1e3:.2f} mm; "
+      f"orientation: max {s['max_orientation_error_deg']:.2f} deg")
+if s['has_estimator']:
+    print(f"  estimator vs ground truth: velocity RMSE {s['velocity_rmse_m_s']:.4f} m/s, height {s['max_height_error_m'] * 1e3:.1f} mm, "
+          f"roll/pitch {s['max_roll_pitch_error_deg']:.3f} deg, drift {s['horizontal_drift_m'] * 1e3:.1f} mm ({s['horizontal_drift_percent']:.2f} %)")
+print(f"  feedback ratio {100 * s['feedback_ratio']:.1f} % (the paper: < 18 %)")
+q, l = s['qp_solve_time_us'], s['latency_hal_state_to_wbc_command_us']
+print(f"  QP solve median {q['median']:.1f} us, p99 {q['p99']:.1f} us; hal/state -> wbc/command median {l['median']:.0f} us, p99 {l['p99']:.0f} us")
+print(f"  verdict: {'every limit holds' if verdict['passed'] else 'FAILED: ' + '; '.join(verdict['violations'])} (run ended: {verdict['end']})")
+print(f"demo: plots and report: {out}/report.html")
+EOF

@@ -130,18 +130,63 @@ int bridge_main(const runtime::CommandLine& command_line) {
       disturbance_rejects("sim/disturbance");
   std::uint64_t lockstep_timeouts = 0, driver_failures = 0, disturbances_refused = 0;
   bool driver_fault = false;
+  // Takes the waiting system/mode requests into requests[count...].
+  const auto take_requests = [&](std::uint64_t k, std::size_t& count) {
+    while (mode_reader.take(mode_msg)) {
+      ModeRequest request{};
+      const runtime::ConversionResult result = runtime::from_msg(mode_msg, request);
+      if (!result.ok()) {
+        request_rejects.reject(result, mode_msg.header().tick());
+        continue;
+      }
+      if (count == requests.size()) {
+        GROOVE_LOG_WARN("tick %llu: more than %zu system/mode requests, %s dropped", static_cast<unsigned long long>(k),
+                        requests.size(), bridge::to_string(request));
+        continue;
+      }
+      requests[count++] = request;
+      reporter.on_mode_request(request, mode_msg.requester().c_str(), mode_msg.reason().c_str());
+      GROOVE_LOG_INFO("tick %llu: %s requested by %s (%s)", static_cast<unsigned long long>(k),
+                      bridge::to_string(request), mode_msg.requester().c_str(), mode_msg.reason().c_str());
+    }
+  };
+  std::size_t carried_requests = 0;  // taken before tick 0, handled at tick 0
   heartbeat.set_state(ProcessState::kReady);
   GROOVE_LOG_INFO("running%s", duration_s > 0.0 ? " for a fixed duration" : " until SIGINT");
 
   if (clock == ClockMode::kLockstep && config.lockstep_start_wait_s > 0.0) {
     const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::duration<double>(config.lockstep_start_wait_s));
-    if (command_reader.wait_for_publishers(1, wait) && state_writer.wait_for_subscribers(1, wait)) {
+    if (command_reader.wait_for_publishers(1, wait) &&
+        state_writer.wait_for_subscribers(config.lockstep_start_readers, wait)) {
       // The controller's readers and writers are announced together; give the reverse match a moment.
       runtime::sleep_unless_shutdown(std::chrono::milliseconds(200));
-      GROOVE_LOG_INFO("lockstep: controller matched, starting at tick 0");
+      GROOVE_LOG_INFO("lockstep: controller and %d hal/state reader(s) matched", config.lockstep_start_readers);
     } else {
-      GROOVE_LOG_WARN("lockstep: no controller within %.1f s: running on without one", config.lockstep_start_wait_s);
+      GROOVE_LOG_WARN("lockstep: no controller and %d hal/state reader(s) within %.1f s: running on without",
+                      config.lockstep_start_readers, config.lockstep_start_wait_s);
+    }
+  }
+  if (clock == ClockMode::kLockstep && config.lockstep_start_on_activation) {
+    // Sim time starts when the operator activates: the activation is handled at tick 0 whatever
+    // the wall-clock timing, so a lockstep run is the same run every time.
+    const auto give_up = std::chrono::steady_clock::now() +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(config.lockstep_start_wait_s));
+    const auto activation_taken = [&] {
+      for (std::size_t i = 0; i < carried_requests; ++i) {
+        if (requests[i] == ModeRequest::kActivate) return true;
+      }
+      return false;
+    };
+    while (!runtime::shutdown_requested() && !activation_taken() && std::chrono::steady_clock::now() < give_up) {
+      mode_reader.wait(std::chrono::milliseconds(50));
+      take_requests(0, carried_requests);
+    }
+    if (activation_taken()) {
+      GROOVE_LOG_INFO("lockstep: activation received, starting at tick 0");
+    } else if (!runtime::shutdown_requested()) {
+      GROOVE_LOG_WARN("lockstep: no activation within %.1f s: starting in damping", config.lockstep_start_wait_s);
     }
   }
   const std::int64_t wall_start_ns = monotonic_ns();
@@ -199,24 +244,9 @@ int bridge_main(const runtime::CommandLine& command_line) {
       command_reader.wait(wait_until - now);
     }
 
-    std::size_t request_count = 0;
-    while (mode_reader.take(mode_msg)) {
-      ModeRequest request{};
-      const runtime::ConversionResult result = runtime::from_msg(mode_msg, request);
-      if (!result.ok()) {
-        request_rejects.reject(result, mode_msg.header().tick());
-        continue;
-      }
-      if (request_count == requests.size()) {
-        GROOVE_LOG_WARN("tick %llu: more than %zu system/mode requests, %s dropped", static_cast<unsigned long long>(k),
-                        requests.size(), bridge::to_string(request));
-        continue;
-      }
-      requests[request_count++] = request;
-      reporter.on_mode_request(request, mode_msg.requester().c_str(), mode_msg.reason().c_str());
-      GROOVE_LOG_INFO("tick %llu: %s requested by %s (%s)", static_cast<unsigned long long>(k),
-                      bridge::to_string(request), mode_msg.requester().c_str(), mode_msg.reason().c_str());
-    }
+    std::size_t request_count = carried_requests;
+    carried_requests = 0;
+    take_requests(k, request_count);
     while (disturbance_reader.take(disturbance_msg)) {
       const runtime::ConversionResult result = runtime::from_msg(disturbance_msg, disturbance);
       if (!result.ok()) {

@@ -180,6 +180,17 @@ int scenario_main(const runtime::CommandLine& command_line) {
     throw std::runtime_error("no system/mode reader (groove-bridge) within " + std::to_string(config.discovery_timeout_s) + " s");
   }
 
+  if (config.activate) {
+    // As soon as the bridge listens: a lockstep bridge with lockstep_start_on_activation holds
+    // tick 0 for it, so the run starts at the same tick every time.
+    msg::ModeRequest request;
+    runtime::to_msg(ModeRequest::kActivate, request);
+    request.requester("groove-scenario");
+    request.reason("scenario start");
+    mode_writer.publish(request);
+    GROOVE_LOG_INFO("activation requested");
+  }
+
   evaluation::RunEvaluator evaluator(config.evaluation);
   msg::GroundTruth truth_msg;
   msg::PlannerReference reference_msg;
@@ -199,7 +210,6 @@ int scenario_main(const runtime::CommandLine& command_line) {
                                                 runtime::RejectCounter("hal/state"),
                                                 runtime::RejectCounter("estimator/state")};
 
-  bool activated = !config.activate;
   bool crawled = false;
   std::optional<PlannerMode> mode;
   std::uint64_t steps = 0;
@@ -236,15 +246,6 @@ int scenario_main(const runtime::CommandLine& command_line) {
       if (!first_truth_wall) first_truth_wall = Clock::now();
     });
     if (!first_truth_wall) continue;
-    if (!activated) {
-      msg::ModeRequest request;
-      runtime::to_msg(ModeRequest::kActivate, request);
-      request.requester("groove-scenario");
-      request.reason("scenario start");
-      mode_writer.publish(request);
-      activated = true;
-      GROOVE_LOG_INFO("activation requested");
-    }
     heartbeat.set_state(ProcessState::kRunning);
     const double t = evaluator.sim_time_s();
     heartbeat.set_last_tick(static_cast<std::uint64_t>(t * config.evaluation.rate_hz));

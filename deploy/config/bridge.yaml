@@ -7,12 +7,16 @@ bridge:
   rate_hz: 1000.0               # HAL rate (--rate); the paper's low-level loop ran at 800 Hz
   lockstep_timeout_s: 0.5       # lockstep: longest wait for the wbc/command of a tick (writer matched)
   lockstep_start_wait_s: 30.0   # lockstep: wait for a controller (wbc/command writer) before tick 0
+  lockstep_start_readers: 1     # lockstep: ... and this many hal/state readers (each process of the launch that reads it)
+  lockstep_start_on_activation: false  # lockstep: then hold tick 0 until activated (deterministic scenarios)
   status_rate_hz: 50.0          # hal/status publication rate
   start: standing               # resting | standing (--start)
 
 # The simulated plant (--driver sim): hal/sim/README.md explains the models and these values.
 sim:
   terrain: terrain_flat.yaml    # terrain_slope30.yaml, terrain_slope30_mu03.yaml, terrain_vgroove50.yaml
+  wall_angle_deg: 0.0           # > 0: every V-groove wall of the terrain gets this angle (scenario variants)
+  wall_mu: 0.0                  # > 0: every V-groove wall gets this friction coefficient (mu_true)
   disturbances: none            # or a schedule file (hal/sim/include/groove/sim/disturbance_yaml.hpp)
   seed: 1                       # sensor noise
   contact:                      # foot sphere vs terrain (contact_model.hpp)

@@ -130,6 +130,8 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   }
   c.lockstep_timeout_s = p.get_double("bridge.lockstep_timeout_s", {1e-4, 60.0});
   c.lockstep_start_wait_s = p.get_double("bridge.lockstep_start_wait_s", {0.0, 600.0});
+  c.lockstep_start_readers = static_cast<int>(p.get_int("bridge.lockstep_start_readers", 1, 64));
+  c.lockstep_start_on_activation = p.get_bool("bridge.lockstep_start_on_activation");
   c.status_rate_hz = p.get_double("bridge.status_rate_hz", {0.1, 1000.0});
   c.start = parse_start_pose(p.get_choice("bridge.start", {"resting", "standing"}));
   if (overrides.start) c.start = *overrides.start;
@@ -140,7 +142,10 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   c.safety.validate();
 
   sim::SimConfig& sim = c.sim;
-  sim.terrain = sim::load_terrain_file(p.get_existing_path("sim.terrain"));
+  sim::WallOverrides walls;
+  walls.angle_deg = p.get_double("sim.wall_angle_deg", {0.0, 89.0});
+  walls.mu = p.get_double("sim.wall_mu", {0.0, 5.0});
+  sim.terrain = sim::load_terrain_file(p.get_existing_path("sim.terrain"), walls);
   if (p.get_string("sim.disturbances") != "none") {
     sim.disturbances = sim::load_disturbance_file(p.get_existing_path("sim.disturbances"));
   }

@@ -61,7 +61,7 @@ std::string surface_name(const Reader& r, const YAML::Node& map, const std::stri
 }
 
 
-void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
+void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index, const WallOverrides& walls,
                      std::vector<Surface>& out, std::vector<std::string>& origin) {
   const std::string path = "surfaces[" + std::to_string(index) + "]";
   r.require_map(item, path);
@@ -120,6 +120,8 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
       VGrooveSpec::Wall& w = std::string_view(side) == "left_wall" ? g.left : g.right;
       w.angle_rad = r.in_range(wall, wpath, "angle_deg", 0.0, false, 90.0, false) * kDegToRad;
       w.mu = mu(r, wall, wpath);
+      if (walls.angle_deg > 0.0) w.angle_rad = walls.angle_deg * kDegToRad;
+      if (walls.mu > 0.0) w.mu = walls.mu;
     }
     for (Surface& s : make_vgroove(g)) out.push_back(std::move(s));
   } else {
@@ -130,7 +132,7 @@ void append_surfaces(const Reader& r, const YAML::Node& item, std::size_t index,
   for (std::size_t i = first; i < out.size(); ++i) origin.push_back(path);
 }
 
-Terrain build(const YAML::Node& root, std::string_view source) {
+Terrain build(const YAML::Node& root, std::string_view source, const WallOverrides& walls) {
   const Reader r(source);
   if (!root.IsDefined() || root.IsNull()) r.fail(root, "(document)", "the file is empty");
   r.require_map(root, "(document)");
@@ -144,7 +146,7 @@ Terrain build(const YAML::Node& root, std::string_view source) {
   std::vector<std::string> origin;
   for (std::size_t i = 0; i < list.size(); ++i) {
     try {
-      append_surfaces(r, list[i], i, surfaces, origin);
+      append_surfaces(r, list[i], i, walls, surfaces, origin);
     } catch (const std::invalid_argument& e) {
       r.fail(list[i], "surfaces[" + std::to_string(i) + "]", e.what());
     }
@@ -162,22 +164,26 @@ Terrain build(const YAML::Node& root, std::string_view source) {
 
 }  // namespace
 
-Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name) {
+Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name, const WallOverrides& walls) {
+  if (!(walls.angle_deg >= 0.0 && walls.angle_deg < 90.0) || !(walls.mu >= 0.0 && std::isfinite(walls.mu))) {
+    throw std::invalid_argument(std::string(source_name) + ": wall overrides: angle " + std::to_string(walls.angle_deg) +
+                                " deg must be in [0, 90), mu " + std::to_string(walls.mu) + " must be >= 0");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(std::string(source_name) + ": YAML syntax error: " + e.what());
   }
-  return build(root, source_name);
+  return build(root, source_name, walls);
 }
 
-Terrain load_terrain_file(const std::string& path) {
+Terrain load_terrain_file(const std::string& path, const WallOverrides& walls) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open terrain file");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_terrain_yaml(text.str(), path);
+  return parse_terrain_yaml(text.str(), path, walls);
 }
 
 }  // namespace groove::sim

@@ -10,6 +10,11 @@
 //   bridge.lockstep_start_wait_s  lockstep: before tick 0, wait up to this long until a wbc/command
 //                                 writer and a hal/state reader are matched (0: start at once), so a
 //                                 run does not depend on the order its processes were started in
+//   bridge.lockstep_start_readers  how many hal/state readers that wait means (every process of a
+//                                 launch that reads it: none then misses tick 0)
+//   bridge.lockstep_start_on_activation  lockstep: after that, hold tick 0 (up to the same wait)
+//                                 until an activation request arrived, and handle it at tick 0:
+//                                 a scenario then starts at the same tick every run
 //   bridge.lockstep_timeout_s      lockstep: longest wait for the wbc/command of a tick while a
 //                                  wbc/command writer is matched
 //   bridge.status_rate_hz          hal/status publication rate
@@ -39,6 +44,8 @@ struct BridgeConfig {
   double rate_hz = 0.0;
   double lockstep_timeout_s = 0.0;
   double lockstep_start_wait_s = 0.0;  // lockstep: wait this long for a controller before tick 0
+  int lockstep_start_readers = 1;
+  bool lockstep_start_on_activation = false;
   double status_rate_hz = 0.0;
   StartPose start = StartPose::kStanding;
   driver::SafetyConfig safety;

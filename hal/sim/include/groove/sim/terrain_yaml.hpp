@@ -41,8 +41,15 @@
 
 namespace groove::sim {
 
-Terrain load_terrain_file(const std::string& path);
+// What a scenario may change in a file's V-grooves without another file: every wall of every
+// vgroove surface gets this angle / μ (0: as in the file). Angle in [0, 90), μ >= 0.
+struct WallOverrides {
+  double angle_deg = 0.0;
+  double mu = 0.0;
+};
+
+Terrain load_terrain_file(const std::string& path, const WallOverrides& walls = {});
 // Same, from text; `source_name` stands for the file name in error messages.
-Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name);
+Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name, const WallOverrides& walls = {});
 
 }  // namespace groove::sim
