@@ -61,6 +61,8 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.wbc.torque_limit_margin = p.get_double("wbc.torque_limit_margin", {0.01, 1.0});
   c.wbc.fallback_blend_s = p.get_double("wbc.fallback_blend_s", {0.0, 10.0});
   c.idle_damping = p.get_double("wbc.idle_damping_Nm_s_rad", {0.0, 1e3});
+  c.wbc.joint_kp_Nm_rad = p.get_vector3("wbc.joint_kp_Nm_rad", gain);
+  c.wbc.joint_kd_Nm_s_rad = p.get_vector3("wbc.joint_kd_Nm_s_rad", gain);
   p.require_all_used();
   return c;
 }

@@ -50,6 +50,7 @@ WholeBodyController::WholeBodyController(const model::Model& model, const model:
       data_(model),
       map_(model, joint_map),
       config_(config),
+      leg_ik_(model, map_),
       q_(model.nq()),
       v_(model.nv()),
       gravity_(model.nv()) {
@@ -65,6 +66,7 @@ WholeBodyController::WholeBodyController(const model::Model& model, const model:
           "need 0 <= f_min_N <= f_max_N");
   require(config.torque_limit_margin > 0.0 && config.torque_limit_margin <= 1.0, "torque_limit_margin in (0, 1]");
   require(config.fallback_blend_s >= 0.0 && std::isfinite(config.fallback_blend_s), "fallback_blend_s >= 0");
+  require(non_negative(config.joint_kp_Nm_rad) && non_negative(config.joint_kd_Nm_s_rad), "joint gains must be >= 0");
   mass_ = model.total_mass();
   base_body_ = model.base_body();
   for (int i = 0; i < kNumJoints; ++i) {
@@ -76,6 +78,10 @@ WholeBodyController::WholeBodyController(const model::Model& model, const model:
     effort_limit_Nm_[i] = config.torque_limit_margin * effort;
   }
   for (auto& J : J_foot_) J = model::Matrix3Xd::Zero(3, model.nv());
+  const std::string& foot_link = model.frames()[static_cast<std::size_t>(map_.foot_frame(Leg::LF))].name;
+  for (const auto& sphere : model.collision_spheres()) {
+    if (sphere.link == foot_link) foot_radius_m_ = sphere.radius;
+  }
   reset();
 }
 
@@ -158,14 +164,22 @@ WbcStatus WholeBodyController::step(const HalState& hal, const BaseState& base, 
   gravity_ = model::generalized_gravity(model_, data_, q_);
   const JointVector g_joints = map_.velocities(gravity_);
 
-  FootPositions p_WF{};
+  FootPositions p_WF{};  // foot sphere centres
+  FootPositions p_WP{};  // where each foot's force acts: stance, the contact point; swing, the centre
   FootPositions v_WF{};
   for (const Leg leg : kLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     const int frame = map_.foot_frame(leg);
     p_WF[i] = model::frame_pose(model_, data_, frame).p;
-    model::point_jacobian(model_, data_, model_.frames()[static_cast<std::size_t>(frame)].body, p_WF[i], J_foot_[i]);
+    const int body = model_.frames()[static_cast<std::size_t>(frame)].body;
+    model::point_jacobian(model_, data_, body, p_WF[i], J_foot_[i]);
     v_WF[i] = J_foot_[i] * v_;
+    if (reference.stance[i] && foot_radius_m_ > 0.0) {
+      p_WP[i] = p_WF[i] - foot_radius_m_ * reference.n_W[i];
+      model::point_jacobian(model_, data_, body, p_WP[i], J_foot_[i]);
+    } else {
+      p_WP[i] = p_WF[i];
+    }
     for (int j = 0; j < kJointsPerLeg; ++j) {
       J_leg_[i].col(j) = J_foot_[i].col(map_.idx_v(index(leg) * kJointsPerLeg + j));
       g_leg_[i][j] = g_joints[index(leg) * kJointsPerLeg + j];
@@ -195,7 +209,7 @@ WbcStatus WholeBodyController::step(const HalState& hal, const BaseState& base, 
   if (stance_count == 0) {
     status = WbcStatus::kNoStance;
     reset();
-  } else if (!build_task(reference, wrench, p_WF)) {
+  } else if (!build_task(reference, wrench, p_WP)) {
     status = WbcStatus::kBadInput;
     warm_ = false;
   } else {
@@ -233,10 +247,7 @@ WbcStatus WholeBodyController::step(const HalState& hal, const BaseState& base, 
 
   // Torque map.
   command.tick = hal.tick;
-  command.q_des_rad.setZero();
-  command.qd_des_rad_s.setZero();
-  command.kp_Nm_rad.setZero();
-  command.kd_Nm_s_rad.setZero();
+  joint_targets(reference, base, p_WF, command);
   for (const Leg leg : kLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     Eigen::Vector3d tau_leg;
@@ -264,6 +275,37 @@ WbcStatus WholeBodyController::step(const HalState& hal, const BaseState& base, 
   report.desired_wrench = wrench;
   report.achieved_wrench = stance_count > 0 ? qp::achieved_wrench(problem_, f_W) : qp::Vector6d::Zero();
   return status;
+}
+
+void WholeBodyController::joint_targets(const PlannerReference& reference, const BaseState& base,
+                                        const FootPositions& p_WF, JointCommand& command) const {
+  command.q_des_rad.setZero();
+  command.qd_des_rad_s.setZero();
+  command.kp_Nm_rad.setZero();
+  command.kd_Nm_s_rad.setZero();
+  if ((config_.joint_kp_Nm_rad.array() == 0.0).all() && (config_.joint_kd_Nm_s_rad.array() == 0.0).all()) return;
+  const Eigen::Matrix3d R_d = reference.q_WB.toRotationMatrix();
+  const Eigen::Matrix3d R_WB = base.q_WB.toRotationMatrix();
+  const Eigen::Vector3d p_WB_des = base.p_WB + (reference.p_WC - p_WC_);
+  for (const Leg leg : kLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    const Eigen::Vector3d p_WF_des = reference.stance[i] ? p_WF[i] : reference.p_WF[i];
+    const Eigen::Vector3d v_WF_des = reference.stance[i] ? Eigen::Vector3d::Zero() : reference.v_WF[i];
+    const model::LegIkResult ik = leg_ik_.solve(leg, R_d.transpose() * (p_WF_des - p_WB_des), model::kInwardKnees[i]);
+    if (ik.status != model::IkStatus::kOk) continue;
+    // Leg-joint Jacobian in base axes (of the point the foot's force acts at: for a velocity
+    // target the few millimetres to the centre do not matter): ṗ_BF = J_B q̇_leg.
+    const Eigen::Matrix3d J_B = R_WB.transpose() * J_leg_[i];
+    const Eigen::Vector3d qd_leg = J_B.partialPivLu().solve(R_d.transpose() * (v_WF_des - reference.v_WC));
+    if (!qd_leg.allFinite()) continue;
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const int slot = index(leg) * kJointsPerLeg + j;
+      command.q_des_rad[slot] = ik.q[j];
+      command.qd_des_rad_s[slot] = qd_leg[j];
+      command.kp_Nm_rad[slot] = config_.joint_kp_Nm_rad[j];
+      command.kd_Nm_s_rad[slot] = config_.joint_kd_Nm_s_rad[j];
+    }
+  }
 }
 
 }  // namespace groove::control

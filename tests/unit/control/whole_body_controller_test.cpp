@@ -228,6 +228,42 @@ TEST_F(WbcTest, InfeasibleQpFadesOutTheLastForces) {
   EXPECT_FALSE(report_.holding_last_forces);
 }
 
+TEST_F(WbcTest, JointImpedanceTargetsAreTheCurrentPoseAtZeroErrorAndCorrectAnError) {
+  WbcConfig config;
+  config.joint_kp_Nm_rad = {150.0, 150.0, 150.0};
+  config.joint_kd_Nm_s_rad = {6.0, 6.0, 6.0};
+  WholeBodyController wbc(model_, map_spec_, config);
+  stand(wbc);
+  ASSERT_EQ(wbc.step(hal_, base_, reference_, command_, report_), WbcStatus::kOk);
+  // The robot is where the planner wants it: the targets are the joints it has, at rest, so the
+  // low-level loop adds no torque.
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_NEAR(command_.q_des_rad[j], hal_.q_rad[j], 1e-9) << j;
+    EXPECT_NEAR(command_.qd_des_rad_s[j], 0.0, 1e-9) << j;
+    EXPECT_DOUBLE_EQ(command_.kp_Nm_rad[j], 150.0);
+  }
+  // The CoM 2 cm too low: the targets stretch every leg (raise the base by 2 cm with the feet
+  // where they are), checked by forward kinematics of the targets.
+  const JointVector q_now = hal_.q_rad;
+  reference_.p_WC.z() += 0.02;
+  ASSERT_EQ(wbc.step(hal_, base_, reference_, command_, report_), WbcStatus::kOk);
+  const model::JointMap map(model_, map_spec_);
+  Eigen::VectorXd q(model_.nq());
+  q.head<3>() = base_.p_WB;
+  q.segment<4>(3) << 1.0, 0.0, 0.0, 0.0;
+  map.set_positions(q_now, q);
+  model::forward_kinematics(model_, data_, q);
+  FootPositions feet_now{};
+  for (const Leg leg : kLegs) feet_now[index(leg)] = model::frame_pose(model_, data_, map.foot_frame(leg)).p;
+  q.head<3>() = base_.p_WB + Eigen::Vector3d(0.0, 0.0, 0.02);
+  map.set_positions(command_.q_des_rad, q);
+  model::forward_kinematics(model_, data_, q);
+  for (const Leg leg : kLegs) {
+    const Eigen::Vector3d p = model::frame_pose(model_, data_, map.foot_frame(leg)).p;
+    EXPECT_LT((p - feet_now[index(leg)]).norm(), 1e-9) << kLegNames[index(leg)];
+  }
+}
+
 TEST_F(WbcTest, StepDoesNotAllocate) {
   WholeBodyController wbc(model_, map_spec_, WbcConfig{});
   stand(wbc);

@@ -7,7 +7,8 @@
 //            BaseState         base pose p_WB, q_WB; velocities v_WB (world), w_WB_B (base axes)
 //            PlannerReference  CoM p/v/a, base R_d/ω_d/ω̇_d (world), stance flags, per-foot n_W and μ,
 //                              swing foot targets p/v/a (world)
-//   outputs  JointCommand      feed-forward joint torques (kp = kd = 0: pure torque control)
+//   outputs  JointCommand      feed-forward joint torques, and with joint_kp/joint_kd > 0 joint
+//                              impedance targets for the HAL's low-level loop (else kp = kd = 0)
 //            GrfReport         desired forces, QP status/iterations/time, wrenches, friction margins,
 //                              saturated joints, fallback flag
 //   state    the previous QP active set (warm start), the last feasible forces (fallback)
@@ -20,8 +21,19 @@
 //   f   = argmin (A f − b)ᵀ S (A f − b) + α fᵀ W f  s.t. friction pyramids, f_min ≤ n·f ≤ f_max  (7)
 //   stance leg i:  τ_i = g_i(q) − J_iᵀ f_i    (quasi-static map plus the leg links' own weight)
 //   swing leg i:   τ_i = g_i(q) + J_iᵀ [Kp_sw (p_d − p) + Kd_sw (v_d − v)]  (Cartesian impedance)
-// with J_i the 3×3 block of leg i's joints in the world-axes foot Jacobian, and g_i the joint part
-// of the generalized gravity vector (for a tree, the torque that holds each leg's own links).
+// with g_i the joint part of the generalized gravity vector (for a tree, the torque that holds
+// each leg's own links) and J_i the 3×3 block of leg i's joints in the world-axes Jacobian of the
+// point the force acts at: for a stance foot its contact point, the foot sphere's centre moved by
+// the sphere radius against the terrain normal (the ground pushes there, not at the centre: on a
+// 30° slope taking the centre loses 17 N of the desired force), for a swing foot the centre.
+//
+// Joint impedance (joint_kp_Nm_rad, joint_kd_Nm_s_rad > 0; HyQ's low-level loop, whose share of
+// the torque is the paper's feedback ratio): q_des is the leg IK of where each foot should be in
+// the base frame if the base were where the planner wants it — base position shifted by the CoM
+// error, orientation R_d — with a stance foot where it is and a swing foot at its target;
+// q̇_des maps the feet's desired velocity relative to the base (CoM velocity reference) through
+// the leg Jacobian. A leg whose IK fails gets no impedance that tick. The HAL adds
+// kp (q_des − q) + kd (q̇_des − q̇) to the feed-forward torque.
 // Torques are clamped to the URDF effort limits; the saturated joints are reported. With
 // torque_limits_in_qp, τ_i (affine in f_i) enters the QP as three rows per stance leg so the
 // forces are chosen within the limits in the first place.
@@ -38,6 +50,7 @@
 
 #include "groove/model/data.hpp"
 #include "groove/model/joint_map.hpp"
+#include "groove/model/leg_ik.hpp"
 #include "groove/model/model.hpp"
 #include "groove/qp/grf_qp.hpp"
 #include "groove/types/hal.hpp"
@@ -62,6 +75,8 @@ struct WbcConfig {
   bool torque_limits_in_qp = false;
   double torque_limit_margin = 1.0;      // fraction of the URDF effort limit used
   double fallback_blend_s = 0.2;         // last feasible forces fade out over this time
+  Eigen::Vector3d joint_kp_Nm_rad{Eigen::Vector3d::Zero()};    // HAA, HFE, KFE of every leg; 0: none
+  Eigen::Vector3d joint_kd_Nm_s_rad{Eigen::Vector3d::Zero()};
 };
 
 enum class WbcStatus : std::uint8_t {
@@ -98,6 +113,8 @@ class WholeBodyController {
   bool build_task(const PlannerReference& reference, const Eigen::Matrix<double, 6, 1>& wrench,
                   const FootPositions& p_WF);
   void add_torque_rows(Leg leg, qp::FootContact& contact) const;
+  void joint_targets(const PlannerReference& reference, const BaseState& base, const FootPositions& p_WF,
+                     JointCommand& command) const;
 
   const model::Model& model_;
   model::Data data_;
@@ -106,6 +123,8 @@ class WholeBodyController {
   double mass_ = 0.0;
   int base_body_ = 0;
   JointVector effort_limit_Nm_;
+  double foot_radius_m_ = 0.0;
+  model::LegIk leg_ik_;
 
   // Per-tick workspace, sized at construction.
   Eigen::VectorXd q_;
