@@ -69,14 +69,14 @@ struct WbcConfig {
   Eigen::Vector3d w_diag{Eigen::Vector3d::Ones()};             // per-foot W (x, y, z in world)
   double f_min_N = 10.0;                                       // normal force bounds, stance feet
   double f_max_N = 1500.0;
-  Eigen::Vector3d kp_swing{Eigen::Vector3d::Constant(1500.0)};  // N/m, world axes
-  Eigen::Vector3d kd_swing{Eigen::Vector3d::Constant(40.0)};    // N s/m
+  Eigen::Vector3d kp_swing{Eigen::Vector3d::Zero()};  // N/m, world axes (0: the joint impedance tracks the swing)
+  Eigen::Vector3d kd_swing{Eigen::Vector3d::Zero()};  // N s/m
   bool base_com_approximation = false;   // the paper's x_com ≈ CoM of the base body
   bool torque_limits_in_qp = false;
   double torque_limit_margin = 1.0;      // fraction of the URDF effort limit used
   double fallback_blend_s = 0.2;         // last feasible forces fade out over this time
-  Eigen::Vector3d joint_kp_Nm_rad{Eigen::Vector3d::Zero()};    // HAA, HFE, KFE of every leg; 0: none
-  Eigen::Vector3d joint_kd_Nm_s_rad{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d joint_kp_Nm_rad{Eigen::Vector3d::Constant(150.0)};  // HAA, HFE, KFE of every leg; 0: none
+  Eigen::Vector3d joint_kd_Nm_s_rad{Eigen::Vector3d::Constant(6.0)};
 };
 
 enum class WbcStatus : std::uint8_t {
