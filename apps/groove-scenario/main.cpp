@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -214,10 +215,28 @@ int scenario_main(const runtime::CommandLine& command_line) {
   std::optional<PlannerMode> mode;
   std::uint64_t steps = 0;
   FootFlags last_stance{true, true, true, true};
-  EndReason end = EndReason::kRunning, pending_end = EndReason::kRunning;
-  double end_at_s = 0.0, next_progress_s = 0.0;
+  // The run ends at a tick decided from the samples themselves (the reference that ends the crawl
+  // plus the hold, the truth that falls, the time limit), and samples after it are not judged: a
+  // lockstep run then gives the same figures however far the bridge ran ahead of this process.
+  EndReason end = EndReason::kRunning, pending = EndReason::kRunning;
+  std::uint64_t end_tick = std::numeric_limits<std::uint64_t>::max();
+  std::optional<std::uint64_t> first_tick;
+  const auto hold_ticks = static_cast<std::uint64_t>(std::llround(config.end_hold_s * config.evaluation.rate_hz));
+  const auto limit_ticks = static_cast<std::uint64_t>(std::llround(config.time_limit_s * config.evaluation.rate_hz));
+  const auto end_at = [&](EndReason reason, std::uint64_t tick) {
+    pending = reason;
+    end_tick = std::min(end_tick, tick);
+  };
+  // Newest tick per stream (truth, reference, grf, command, hal, estimate), to wait for all of
+  // them to reach the end tick.
+  std::array<std::optional<std::uint64_t>, 6> newest{};
+  const auto seen = [&](std::size_t stream, std::uint64_t tick) {
+    newest[stream] = std::max(newest[stream].value_or(0), tick);
+    return tick <= end_tick;
+  };
+  double next_progress_s = 0.0;
   const auto wall_start = Clock::now();
-  std::optional<Clock::time_point> first_truth_wall;
+  std::optional<Clock::time_point> first_truth_wall, end_reached_wall;
   const auto since_start_ns = [&] { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - wall_start).count(); };
 
   while (end == EndReason::kRunning) {
@@ -226,48 +245,56 @@ int scenario_main(const runtime::CommandLine& command_line) {
       break;
     }
     truth_reader.wait(20ms);
-    runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& s) { evaluator.add_hal(s, since_start_ns()); });
-    runtime::drain(command_reader, command_msg, command, rejects[3],
-                   [&](const JointCommand& s) { evaluator.add_command(s, since_start_ns()); });
-    runtime::drain(grf_reader, grf_msg, grf, rejects[2], [&](const GrfReport& s) { evaluator.add_grf(s); });
-    runtime::drain(estimate_reader, estimate_msg, estimate, rejects[5], [&](const BaseState& s) { evaluator.add_estimate(s); });
-    runtime::drain(reference_reader, reference_msg, reference, rejects[1], [&](const PlannerReference& s) {
-      evaluator.add_reference(s);
-      if (s.mode == PlannerMode::kCrawl) crawled = true;
-      for (std::size_t i = 0; i < kNumLegs; ++i) steps += s.stance[i] && !last_stance[i] ? 1 : 0;
-      last_stance = s.stance;
-      if (mode != s.mode) {
-        GROOVE_LOG_INFO("tick %llu: planner mode %s", static_cast<unsigned long long>(s.tick), to_string(s.mode));
-        mode = s.mode;
-      }
+    runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& x) {
+      if (seen(4, x.tick)) evaluator.add_hal(x, since_start_ns());
     });
-    runtime::drain(truth_reader, truth_msg, truth, rejects[0], [&](const GroundTruth& s) {
-      evaluator.add_truth(s);
+    runtime::drain(command_reader, command_msg, command, rejects[3], [&](const JointCommand& x) {
+      if (seen(3, x.tick)) evaluator.add_command(x, since_start_ns());
+    });
+    runtime::drain(grf_reader, grf_msg, grf, rejects[2], [&](const GrfReport& x) {
+      if (seen(2, x.tick)) evaluator.add_grf(x);
+    });
+    runtime::drain(estimate_reader, estimate_msg, estimate, rejects[5], [&](const BaseState& x) {
+      if (seen(5, x.tick)) evaluator.add_estimate(x);
+    });
+    runtime::drain(reference_reader, reference_msg, reference, rejects[1], [&](const PlannerReference& x) {
+      if (!seen(1, x.tick)) return;
+      evaluator.add_reference(x);
+      if (x.mode == PlannerMode::kCrawl) crawled = true;
+      for (std::size_t i = 0; i < kNumLegs; ++i) steps += x.stance[i] && !last_stance[i] ? 1 : 0;
+      last_stance = x.stance;
+      if (mode != x.mode) {
+        GROOVE_LOG_INFO("tick %llu: planner mode %s", static_cast<unsigned long long>(x.tick), to_string(x.mode));
+        mode = x.mode;
+      }
+      if (pending != EndReason::kRunning) return;
+      if (x.mode == PlannerMode::kHalted) end_at(EndReason::kHalted, x.tick + hold_ticks);
+      if (crawled && x.mode == PlannerMode::kStand) end_at(EndReason::kCrawlEnded, x.tick + hold_ticks);
+    });
+    runtime::drain(truth_reader, truth_msg, truth, rejects[0], [&](const GroundTruth& x) {
+      if (!seen(0, x.tick)) return;
+      evaluator.add_truth(x);
       if (!first_truth_wall) first_truth_wall = Clock::now();
+      if (!first_tick) first_tick = x.tick;
+      if (evaluator.fell() && pending != EndReason::kFell) end_at(EndReason::kFell, x.tick);
+      if (pending == EndReason::kRunning && x.tick - *first_tick >= limit_ticks) end_at(EndReason::kTimeLimit, x.tick);
     });
     if (!first_truth_wall) continue;
     heartbeat.set_state(ProcessState::kRunning);
     const double t = evaluator.sim_time_s();
-    heartbeat.set_last_tick(static_cast<std::uint64_t>(t * config.evaluation.rate_hz));
+    heartbeat.set_last_tick(newest[0].value_or(0));
     if (t >= next_progress_s) {
       const double wall_s = std::chrono::duration<double>(Clock::now() - *first_truth_wall).count();
       GROOVE_LOG_INFO("progress: sim %.1f s, distance %.3f m, %llu steps, real-time factor %.2f", t,
                       evaluator.distance_m(), static_cast<unsigned long long>(steps), wall_s > 0.0 ? t / wall_s : 0.0);
       next_progress_s += config.progress_interval_s;
     }
-    if (evaluator.fell()) {
-      end = EndReason::kFell;
-    } else if (pending_end != EndReason::kRunning) {
-      if (t >= end_at_s) end = pending_end;
-    } else if (mode == PlannerMode::kHalted) {
-      pending_end = EndReason::kHalted;
-      end_at_s = t + config.end_hold_s;
-    } else if (crawled && mode == PlannerMode::kStand) {
-      pending_end = EndReason::kCrawlEnded;
-      end_at_s = t + config.end_hold_s;
-    } else if (t >= config.time_limit_s) {
-      end = EndReason::kTimeLimit;
-    }
+    if (pending == EndReason::kRunning || newest[0].value_or(0) < end_tick) continue;
+    // The truth reached the end tick: wait (briefly) for the other streams' samples up to it.
+    if (!end_reached_wall) end_reached_wall = Clock::now();
+    bool all_there = true;
+    for (const auto& tick : newest) all_there = all_there && (!tick || *tick >= end_tick);
+    if (all_there || Clock::now() - *end_reached_wall > 2s) end = pending;
   }
 
   for (const auto& counter : rejects) {

@@ -17,3 +17,13 @@ groove_crawl_test(crawl_flat_2m 55 --set sim.terrain=terrain_flat.yaml)
 groove_crawl_test(crawl_vgroove50_terrain_file_2m 56 --set sim.terrain=terrain_vgroove50.yaml
                   --set terrain.file=terrain_vgroove50.yaml)
 groove_crawl_test(crawl_vgroove50_estimated_normals_2m 57 --set sim.terrain=terrain_vgroove50.yaml)
+
+# Lockstep determinism: two launches of the same short groove crawl give identical figures.
+set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/crawl_lockstep_deterministic)
+file(MAKE_DIRECTORY ${work_dir})
+add_test(NAME crawl_lockstep_deterministic
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_run_twice.sh $<TARGET_FILE:groove-launch>
+          ${CMAKE_CURRENT_SOURCE_DIR}/crawl.launch.yaml 59 --set sim.terrain=terrain_vgroove50.yaml
+          --set scenario.distance_m=0.2
+  WORKING_DIRECTORY ${work_dir})
+set_tests_properties(crawl_lockstep_deterministic PROPERTIES LABELS multiprocess TIMEOUT 600)
