@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "groove/runtime/json.hpp"
 #include "groove/model/centroidal.hpp"
 #include "groove/model/configuration.hpp"
 #include "groove/model/crba.hpp"
@@ -44,6 +45,7 @@ using groove::model::Data;
 using groove::model::Joint;
 using groove::model::JointType;
 using groove::model::Model;
+using groove::runtime::json_string;
 
 constexpr const char* kUsage = "usage: groove-model show URDF [--set JOINT=RAD ...] [--json]";
 
@@ -106,23 +108,6 @@ Eigen::VectorXd configuration(const Model& model, const Options& options) {
     q[model.joints()[model.joint_id(name)].idx_q] = value;
   }
   return q;
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string json_number(double x) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "groove/runtime/json.hpp"
 #include "groove/evaluation/run_evaluator.hpp"
 #include "groove/mcap/reader.hpp"
 #include "groove/runtime/command_line.hpp"
@@ -29,6 +30,7 @@
 namespace {
 
 using namespace groove;
+using runtime::json_string;
 namespace fs = std::filesystem;
 
 constexpr const char* kPlotsScript = "groove-report-plots.py";
@@ -109,23 +111,6 @@ class ReportSink final : public report::SampleSink {
   report::TimeSeries& series_;
   std::map<std::string, std::uint64_t> invalid_;
 };
-
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string fixed(double value, int decimals) {
   char buffer[64];
