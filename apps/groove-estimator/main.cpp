@@ -1,8 +1,9 @@
 // groove-estimator: the base state estimator as a process. For every hal/state tick k it publishes
-// estimator/state k, using the planner's stance schedule of tick k−1 (planner/reference flows
-// backwards in the per-tick chain). No ground truth is read anywhere.
+// estimator/state k, using the planner's stance schedule and terrain normals of tick k−1
+// (planner/reference flows backwards in the per-tick chain). No ground truth is read anywhere.
 
 #include <chrono>
+#include <cmath>
 
 #include "groove/estimation/base_estimator.hpp"
 #include "groove/model/urdf.hpp"
@@ -36,20 +37,25 @@ ShellConfig load_config(const runtime::Parameters& p) {
   e.rate_hz = p.get_double("estimator.rate_hz", {1.0, 10000.0});
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("estimator.input_timeout_s", {1e-3, 60.0})));
-  e.bias_window_s = p.get_double("estimator.bias_window_s", {0.0, 60.0});
-  e.still_gyro_rad_s = p.get_double("estimator.still_gyro_rad_s", {1e-6, 10.0});
   e.initial_base_position_W = p.get_vector3("estimator.initial_base_position_W", {-1e4, 1e4});
+  e.initial_base_yaw_rad = p.get_double("estimator.initial_base_yaw_rad", {-M_PI, M_PI});
+  e.gyro_noise_rad_s = p.get_double("estimator.gyro_noise_rad_s", sigma);
+  e.gyro_bias_prior_rad_s = p.get_double("estimator.gyro_bias_prior_rad_s", sigma);
+  e.gyro_bias_walk_rad_s_sqrt_s = p.get_double("estimator.gyro_bias_walk_rad_s_sqrt_s", sigma);
+  e.orientation_noise_rad = p.get_double("estimator.orientation_noise_rad", sigma);
   e.accel_noise_m_s2 = p.get_double("estimator.accel_noise_m_s2", sigma);
-  e.position_process_noise_m = p.get_double("estimator.position_process_noise_m", sigma);
-  e.stance_foot_noise_m = p.get_double("estimator.stance_foot_noise_m", sigma);
-  e.swing_foot_noise_m = p.get_double("estimator.swing_foot_noise_m", sigma);
+  e.accel_bias_prior_m_s2 = p.get_double("estimator.accel_bias_prior_m_s2", sigma);
+  e.accel_bias_walk_m_s2_sqrt_s = p.get_double("estimator.accel_bias_walk_m_s2_sqrt_s", sigma);
+  e.position_process_noise_m_sqrt_s = p.get_double("estimator.position_process_noise_m_sqrt_s", sigma);
+  e.stance_foot_noise_m_sqrt_s = p.get_double("estimator.stance_foot_noise_m_sqrt_s", sigma);
+  e.swing_foot_noise_m_sqrt_s = p.get_double("estimator.swing_foot_noise_m_sqrt_s", sigma);
+  e.initial_velocity_noise_m_s = p.get_double("estimator.initial_velocity_noise_m_s", sigma);
   e.kinematic_position_noise_m = p.get_double("estimator.kinematic_position_noise_m", sigma);
   e.kinematic_velocity_noise_m_s = p.get_double("estimator.kinematic_velocity_noise_m_s", sigma);
   e.no_contact_noise_scale = p.get_double("estimator.no_contact_noise_scale", {1.0, 1e9});
   e.contact_force_N = p.get_double("estimator.contact_force_N", {0.0, 1e4});
   e.slip_velocity_m_s = p.get_double("estimator.slip_velocity_m_s", {1e-6, 100.0});
-  e.slip_noise_scale = p.get_double("estimator.slip_noise_scale", {1.0, 1e9});
-  e.orientation_noise_rad = p.get_double("estimator.orientation_noise_rad", sigma);
+  e.slip_filter_time_s = p.get_double("estimator.slip_filter_time_s", {0.0, 10.0});
   p.require_all_used();
   return c;
 }
@@ -73,8 +79,8 @@ int estimator_main(const runtime::CommandLine& command_line) {
   HalState hal;
   PlannerReference reference;
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference");
-  // Slot 0: hal/state of tick k; slot 1: the stance schedule of tick k−1.
-  runtime::TickSynchronizer<HalState, FootFlags> sync({0, 1}, config.input_timeout);
+  // Slot 0: hal/state of tick k; slot 1: the stance schedule and terrain normals of tick k−1.
+  runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout);
   std::optional<std::uint64_t> next_tick;
   std::uint64_t newest_tick = 0, estimated = 0, skipped = 0;
   EstimatorStatus last_status = EstimatorStatus::kNotConverged;
@@ -94,7 +100,9 @@ int estimator_main(const runtime::CommandLine& command_line) {
       if (!next_tick) next_tick = sample.tick;
     });
     runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
-                   [&](const PlannerReference& sample) { sync.offer<1>(sample.tick, sample.stance); });
+                   [&](const PlannerReference& sample) {
+                     sync.offer<1>(sample.tick, estimation::ContactSchedule{sample.stance, sample.n_W});
+                   });
     while (next_tick && *next_tick <= newest_tick) {
       const std::uint64_t k = *next_tick;
       const auto status = sync.poll(k, std::chrono::steady_clock::now());

@@ -181,16 +181,22 @@ int scenario_main(const runtime::CommandLine& command_line) {
     throw std::runtime_error("no system/mode reader (groove-bridge) within " + std::to_string(config.discovery_timeout_s) + " s");
   }
 
-  if (config.activate) {
-    // As soon as the bridge listens: a lockstep bridge with lockstep_start_on_activation holds
-    // tick 0 for it, so the run starts at the same tick every time.
-    msg::ModeRequest request;
-    runtime::to_msg(ModeRequest::kActivate, request);
-    request.requester("groove-scenario");
-    request.reason("scenario start");
-    mode_writer.publish(request);
-    GROOVE_LOG_INFO("activation requested");
-  }
+  // Activation: as soon as the bridge listens, and again every 0.5 s until its first tick arrives
+  // (the request is volatile: one written before the bridge's reader has matched this writer is
+  // lost). A lockstep bridge with lockstep_start_on_activation holds tick 0 for it, so the run
+  // starts at the same tick every time; once ticks flow no request is repeated.
+  msg::ModeRequest activation;
+  runtime::to_msg(ModeRequest::kActivate, activation);
+  activation.requester("groove-scenario");
+  activation.reason("scenario start");
+  std::optional<Clock::time_point> last_activation;
+  const auto activate_until_ticking = [&](bool ticking) {
+    if (!config.activate || ticking || (last_activation && Clock::now() - *last_activation < 500ms)) return;
+    mode_writer.publish(activation);
+    if (!last_activation) GROOVE_LOG_INFO("activation requested");
+    last_activation = Clock::now();
+  };
+  activate_until_ticking(false);
 
   evaluation::RunEvaluator evaluator(config.evaluation);
   msg::GroundTruth truth_msg;
@@ -245,6 +251,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
       break;
     }
     truth_reader.wait(20ms);
+    activate_until_ticking(first_truth_wall.has_value());
     runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& x) {
       if (seen(4, x.tick)) evaluator.add_hal(x, since_start_ns());
     });

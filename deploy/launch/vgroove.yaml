@@ -43,8 +43,18 @@ processes:
     executable: groove-bridge
     # tick 0 once the five hal/state readers (recorder, estimator, planner, wbc, scenario) are
     # matched and the scenario has activated: the same run every time
+    # Sensor noise and biases of a HyQ-class robot (components/estimation/README.md has the
+    # reasoning): 80,000-count encoders, differenced velocities, load cells, a tactical-grade IMU.
     arguments: [--driver, sim, --clock, lockstep, --set, sim.terrain=terrain_vgroove50.yaml,
-                --set, bridge.lockstep_start_readers=5, --set, bridge.lockstep_start_on_activation=true]
+                --set, bridge.lockstep_start_readers=5, --set, bridge.lockstep_start_on_activation=true,
+                --set, sim.noise.q_stddev_rad=3.0e-5, --set, sim.noise.qd_stddev_rad_s=0.02,
+                --set, sim.noise.tau_stddev_Nm=0.5, --set, sim.noise.tau_bias_Nm=0.3,
+                --set, "sim.noise.orientation_bias_rad=[-0.0015, -0.002, 0.005]",
+                --set, "sim.noise.orientation_stddev_rad=[5.0e-4, 5.0e-4, 5.0e-4]",
+                --set, "sim.noise.gyro_bias_rad_s=[5.0e-4, -4.0e-4, 3.0e-4]",
+                --set, "sim.noise.gyro_stddev_rad_s=[1.1e-4, 1.1e-4, 1.1e-4]",
+                --set, "sim.noise.accel_bias_m_s2=[0.02, -0.015, 0.03]",
+                --set, "sim.noise.accel_stddev_m_s2=[0.04, 0.04, 0.04]"]
     config: ../config/bridge.yaml
 after:
   - name: report

@@ -123,9 +123,12 @@ void RunEvaluator::add_reference(const PlannerReference& reference) {
 
 void RunEvaluator::pair_reference(const PlannerReference& reference, const GroundTruth& truth) {
   if (reference.mode == PlannerMode::kIdle) return;
-  expected_com_height_m_ = reference.p_WC.z();
+  // The planner plans in the frame of its state source: with the estimator, that frame is offset
+  // from the simulator's by the estimate's error at convergence.
+  const Eigen::Vector3d p_WC = truth.p_WC + (has_first_estimate_ ? first_position_error_ : Eigen::Vector3d::Zero());
+  expected_com_height_m_ = reference.p_WC.z() - (p_WC.z() - truth.p_WC.z());
   if (!judged(truth.tick)) return;
-  const double e_com = (truth.p_WC - reference.p_WC).norm();
+  const double e_com = (p_WC - reference.p_WC).norm();
   const double e_rot = Eigen::AngleAxisd(reference.q_WB.toRotationMatrix() * truth.q_WB.toRotationMatrix().transpose()).angle();
   if (e_com > max_com_error_m_) {
     max_com_error_m_ = e_com;

@@ -20,7 +20,8 @@
 //   is ≥ −1e-6 N (the controller's own pyramid, from its μ); the percentage is over judged ticks
 //   whose QP was solved. The smallest margin is over the same ticks and feet.
 // - tracking: CoM error |p_WC − p_WC_ref| and orientation error angle(R_ref Rᵀ) over judged ticks
-//   whose planner mode is not idle, reference and truth of the same tick.
+//   whose planner mode is not idle, reference and truth of the same tick; with an estimator, the
+//   reference is in its frame, so the truth is moved by the estimate's error at convergence.
 // - estimator (when estimator/state samples were given, from the first converged one): the
 //   estimator's world frame is where it says the robot started, so positions are compared after
 //   removing the position error of the first converged tick (as odometry is evaluated). Velocity
