@@ -29,7 +29,7 @@ test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	@deploy/demo.sh $(BUILD_DIR)
+	@deploy/demo.sh $(BUILD_DIR) $(ARGS)
 
 bench: build
 	@cmake --build $(BUILD_DIR) --target bench
