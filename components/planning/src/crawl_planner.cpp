@@ -202,7 +202,7 @@ CommandStatus CrawlPlanner::submit(const OperatorCommand& command) {
 PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std::uint64_t tick,
                                  PlannerReference& out) {
   const double t = static_cast<double>(tick) / config_.rate_hz;
-  kinematics_.update(base, hal);
+  kinematics_.update(base, hal, n_W_);
   const bool usable = base.status != EstimatorStatus::kNotConverged;
   if (!usable && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) halt(HaltReason::kStateLost, t);
   if (!terrain_ && mode_ != PlannerMode::kIdle && mode_ != PlannerMode::kHalted) {

@@ -25,7 +25,7 @@ RobotKinematics::RobotKinematics(const model::Model& model, const model::JointMa
   for (auto& p : p_WF_) p.setZero();
 }
 
-void RobotKinematics::update(const BaseState& base, const HalState& hal) {
+void RobotKinematics::update(const BaseState& base, const HalState& hal, const FootPositions& n_W) {
   p_WB_ = base.p_WB;
   q_WB_ = base.q_WB.normalized();
   q_.head<3>() = p_WB_;
@@ -40,7 +40,10 @@ void RobotKinematics::update(const BaseState& base, const HalState& hal) {
     const auto i = static_cast<std::size_t>(index(leg));
     const int frame = map_.foot_frame(leg);
     p_WF_[i] = model::frame_pose(model_, data_, frame).p;
-    model::point_jacobian(model_, data_, model_.frames()[static_cast<std::size_t>(frame)].body, p_WF_[i], J_);
+    // The ground pushes on the sphere at its contact point, a radius below the centre along the
+    // terrain normal: that point's Jacobian maps the force into the torques.
+    const Eigen::Vector3d p_WP = p_WF_[i] - foot_radius_m_ * n_W[i];
+    model::point_jacobian(model_, data_, model_.frames()[static_cast<std::size_t>(frame)].body, p_WP, J_);
     Eigen::Matrix3d J_leg;
     for (int j = 0; j < kJointsPerLeg; ++j) J_leg.col(j) = J_.col(map_.idx_v(joint_index(leg, static_cast<LegJoint>(j))));
     const Eigen::Vector3d tau = hal.tau_measured_Nm.segment<3>(joint_index(leg, LegJoint::HAA));

@@ -76,8 +76,8 @@ double hull_margin(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, 4
 class Loop {
  public:
   Loop(const model::Model& model, const model::JointMapSpec& spec, sim::Terrain truth, const CrawlConfig& config,
-       const sim::Terrain* planner_terrain, bool with_controller = false)
-      : robot(model, spec, std::move(truth), with_controller), planner(model, spec) {
+       const sim::Terrain* planner_terrain, bool with_controller = false, const control::WbcConfig& wbc_config = {})
+      : robot(model, spec, std::move(truth), with_controller, wbc_config), planner(model, spec) {
     planner.configure(config, planner_terrain);
   }
 
@@ -484,9 +484,16 @@ TEST_F(CrawlPlannerTest, JointTorqueContactEstimateDetectsTouchDownAndMatchesThe
   CrawlConfig c = config();
   c.contact_source = ContactSource::kJointTorque;
   const sim::Terrain terrain = flat_ground();
-  Loop loop(model_, spec_, flat_ground(), c, &terrain, /*with_controller=*/true);
+  // Pure torque control (no joint impedance, the swing by Cartesian impedance), so the measured
+  // torques are exactly the controller's map of its forces.
+  control::WbcConfig pure_torque;
+  pure_torque.joint_kp_Nm_rad.setZero();
+  pure_torque.joint_kd_Nm_s_rad.setZero();
+  pure_torque.kp_swing.setConstant(1500.0);
+  pure_torque.kd_swing.setConstant(40.0);
+  Loop loop(model_, spec_, flat_ground(), c, &terrain, /*with_controller=*/true, pure_torque);
   // The planner's estimate −J⁻ᵀ(τ − g) from the measured torques against the forces the
-  // controller mapped into those torques (τ = g − Jᵀ f) for the stance feet.
+  // controller mapped into those torques (τ = g − Jᵀ f, J of the contact point) for the stance feet.
   double worst_force_error = 0.0;
   double max_force = 0.0;
   loop.after_step = [&] {

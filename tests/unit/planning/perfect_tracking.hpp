@@ -39,17 +39,17 @@ inline constexpr double kFootRadius = 0.02175;  // HyQ's foot sphere (FACTS.md Â
 
 class PerfectTracking {
  public:
-  // with_controller: measured torques from the whole-body controller (else the legs' own gravity
-  // torques, i.e. no contact force information).
+  // with_controller: measured torques from the whole-body controller with `wbc_config` (else the
+  // legs' own gravity torques, i.e. no contact force information).
   PerfectTracking(const model::Model& model, const model::JointMapSpec& spec, sim::Terrain terrain,
-                  bool with_controller = false)
+                  bool with_controller = false, const control::WbcConfig& wbc_config = {})
       : model_(model),
         map_(model, spec),
         ik_(model, map_),
         data_(model),
         q_(Eigen::VectorXd::Zero(model.nq())),
         terrain_(std::move(terrain)),
-        wbc_(model, spec, control::WbcConfig{}),
+        wbc_(model, spec, wbc_config),
         with_controller_(with_controller) {
     base_.status = EstimatorStatus::kOk;
   }
@@ -86,7 +86,10 @@ class PerfectTracking {
     // runs, the legs' own gravity torques (no contact force).
     if (with_controller_ && reference.mode != PlannerMode::kIdle) {
       wbc_.step(hal_, base_, reference, command_, report_);
-      hal_.tau_measured_Nm = command_.tau_ff_Nm;
+      // What the HAL applies: the feed-forward torque plus its joint impedance.
+      hal_.tau_measured_Nm = command_.tau_ff_Nm +
+                             command_.kp_Nm_rad.cwiseProduct(command_.q_des_rad - hal_.q_rad) +
+                             command_.kd_Nm_s_rad.cwiseProduct(command_.qd_des_rad_s - hal_.qd_rad_s);
     } else {
       hal_.tau_measured_Nm = map_.velocities(model::generalized_gravity(model_, data_, q_));
     }

@@ -36,7 +36,8 @@ class RobotKinematics {
 
   // Recomputes everything below from the base pose and the joint positions and torques.
   // Allocation-free.
-  void update(const BaseState& base, const HalState& hal);
+  // n_W: the terrain normal under each foot (unit), for the contact point of the force estimate.
+  void update(const BaseState& base, const HalState& hal, const FootPositions& n_W);
 
   const FootPositions& p_WF() const { return p_WF_; }      // foot centres [m]
   const Eigen::Vector3d& p_WC() const { return p_WC_; }     // whole-robot CoM [m]
