@@ -23,7 +23,7 @@ launch_pid=$!
 trap 'kill -INT $launch_pid 2>/dev/null; wait $launch_pid' INT TERM
 # Follow the run: the scenario's progress and verdict, and any error of any process.
 tail -n +1 -f "$out/launch.log" --pid=$launch_pid 2>/dev/null |
-  grep --line-buffered -E '\[scenario\].*(progress|run ended|verdict|limit violated|estimator:)|ERROR|required process' |
+  grep --line-buffered -E '\[scenario\] [0-9T:.Z-]+ groove-scenario (INFO|ERROR) +(progress|run ended|verdict|limit violated|estimator:)|ERROR|required process' |
   sed -u -E 's/^\[scenario\] [0-9T:.Z-]+ groove-scenario (INFO|ERROR) +/demo: /' || true
 wait $launch_pid || status=$?
 if [ $status -ne 0 ]; then

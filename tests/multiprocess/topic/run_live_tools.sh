@@ -37,7 +37,8 @@ grep -q "no field 'nothing' in groove::msg::HalState.header (fields: stamp_ns, t
 if "$GROOVE_TOPIC" echo vendor/blob --duration 10 > foreign_echo.log 2>&1; then fail "echo decoded a foreign type"; fi
 grep -q "has type 'vendor::msg::Blob', which is not one of groove's" foreign_echo.log || { cat foreign_echo.log; fail "unclear foreign-type error"; }
 
-"$GROOVE_TOPIC" hz hal/state --duration 3.5 --window 50 > hz.txt
+# Long enough for a full window even when a loaded machine slows the generator down.
+"$GROOVE_TOPIC" hz hal/state --duration 10 --window 50 > hz.txt
 cat hz.txt
 grep -Eq '^average rate: [0-9]+\.[0-9]{3}$' hz.txt || fail "hz: no rate line"
 grep -Eq '^	min: [0-9.]+s max: [0-9.]+s std dev: [0-9.]+s window: 50$' hz.txt || fail "hz: no full window of 50"
