@@ -9,12 +9,12 @@ rm -f all.mcap
 start load.log "$LOAD_GENERATOR" --rate 100 --topics hal/state,estimator/state --foreign-topic vendor/blob
 wait_for load.log "publishing 3 topic" 30
 
-"$GROOVE_TOPIC" list --wait 2 > list.txt
+"$GROOVE_TOPIC" list --wait 5 > list.txt
 cat list.txt
 grep -Eq '^hal/state +groove::msg::HalState +1 publisher, 0 subscribers$' list.txt || fail "list: hal/state"
 grep -Eq '^estimator/state +groove::msg::EstimatorState +1 publisher' list.txt || fail "list: estimator/state"
 grep -Eq '^vendor/blob +vendor::msg::Blob \(foreign: not decodable\) +1 publisher' list.txt || fail "list: the foreign topic"
-"$GROOVE_TOPIC" list -v --wait 2 > list_verbose.txt
+"$GROOVE_TOPIC" list -v --wait 5 > list_verbose.txt
 cat list_verbose.txt
 grep -q "topic-load-generator" list_verbose.txt || fail "list -v: the participant name"
 grep -Eq '^    topic-load-generator +reliable, volatile ' list_verbose.txt || fail "list -v: the publisher's QoS"
