@@ -301,7 +301,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
     if (!end_reached_wall) end_reached_wall = Clock::now();
     bool all_there = true;
     for (const auto& tick : newest) all_there = all_there && (!tick || *tick >= end_tick);
-    if (all_there || Clock::now() - *end_reached_wall > 2s) end = pending;
+    if (all_there || Clock::now() - *end_reached_wall > 10s) end = pending;
   }
 
   for (const auto& counter : rejects) {
