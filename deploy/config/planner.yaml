@@ -28,10 +28,13 @@ touch_down:
   contact_source: auto       # auto | probability | joint_torque; auto: probability with
                              #   --state-source ground-truth, joint torques with the estimator
   contact_probability_threshold: 0.5
-  contact_force_threshold_N: 30.0     # along the normal; = 2 cm of swing-impedance error at 1500 N/m
+  contact_force_threshold_N: 20.0     # along the normal; = 1.3 cm of swing-impedance error at 1500 N/m
   early_contact_fraction: 0.5         # contacts before half the swing are ignored
   search_depth_m: 0.08                # past the target along -n, then halt
-  search_speed_m_s: 0.05              # peak speed of the search
+  search_speed_m_s: 0.15              # peak speed of the search
+handover:                    # a foot's force moves off it before a lift-off and onto it after a touch-down
+  unload_duration_s: 0.25    # the last part of the shift (CoM nearly at rest) that unloads the foot about to swing
+  load_duration_s: 0.25      # after a touch-down
 terrain:
   file: ""                   # terrain description (hal/sim schema), relative to this file; "" = estimate
   mu: 0.5                    # the controller's friction coefficient (the paper's conservative 0.5)

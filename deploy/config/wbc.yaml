@@ -15,8 +15,8 @@ wbc:
   w_diag: [1.0, 1.0, 1.0]             # W of eq. 7 per foot, world x y z
   f_min_N: 10.0                       # normal force bounds per stance foot
   f_max_N: 1500.0
-  kp_swing: [0.0, 0.0, 0.0]           # N/m, swing foot Cartesian impedance (0: the joint impedance tracks the swing)
-  kd_swing: [0.0, 0.0, 0.0]           # N s/m
+  kp_swing: [1500.0, 1500.0, 1500.0]  # N/m, swing foot Cartesian impedance, world axes
+  kd_swing: [80.0, 80.0, 80.0]        # N s/m
   base_com_approximation: false       # the paper's x_com = CoM of the base body
   torque_limits_in_qp: false          # joint-torque limits as QP rows
   torque_limit_margin: 1.0            # fraction of the URDF effort limit used
@@ -24,3 +24,6 @@ wbc:
   idle_damping_Nm_s_rad: 5.0          # joint damping commanded while the inputs are not usable
   joint_kp_Nm_rad: [150.0, 150.0, 150.0]  # HAA HFE KFE: joint impedance of the HAL's low-level loop, HyQ-style (0: pure torque)
   joint_kd_Nm_s_rad: [6.0, 6.0, 6.0]
+  joint_impedance_in_swing: false     # false: swing legs only get kp_swing/kd_swing, isotropic at the foot, so a
+                                      #   foot that meets a wall early is pressed into it, not along it
+  inscribed_pyramid: false            # true: friction pyramid |f_t1|, |f_t2| <= mu/sqrt(2) f_n, inside the mu cone

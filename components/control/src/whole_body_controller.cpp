@@ -147,10 +147,14 @@ bool WholeBodyController::build_task(const PlannerReference& reference, const Ei
     contact.p_CF_W = p_WF[i] - p_WC_;
     contact.n_W = reference.n_W[i];
     contact.t1_W = qp::tangent_about_normal(reference.n_W[i], 0.0);
-    contact.mu = reference.mu[i];
-    contact.f_min_N = config_.f_min_N;
+    contact.mu = config_.inscribed_pyramid ? reference.mu[i] / std::sqrt(2.0) : reference.mu[i];
+    // Handover: the regulariser of a foot with load fraction λ is W / λ², so the QP moves its share
+    // of the wrench onto the other feet (about ∝ λ²) as λ → 0, continuously and in the same way
+    // when it rises again; the lower force bound follows λ so that it never forces a load onto it.
+    const double lambda = reference.load_fraction[i];
+    contact.f_min_N = lambda * config_.f_min_N;
     contact.f_max_N = config_.f_max_N;
-    contact.w_diag = config_.w_diag;
+    contact.w_diag = config_.w_diag / (lambda * lambda);
     if (config_.torque_limits_in_qp) add_torque_rows(leg, contact);
   }
   return qp::build_grf_problem(task_, problem_) == qp::GrfBuildStatus::kOk;
@@ -289,6 +293,7 @@ void WholeBodyController::joint_targets(const PlannerReference& reference, const
   const Eigen::Vector3d p_WB_des = base.p_WB + (reference.p_WC - p_WC_);
   for (const Leg leg : kLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
+    if (!reference.stance[i] && !config_.joint_impedance_in_swing) continue;
     const Eigen::Vector3d p_WF_des = reference.stance[i] ? p_WF[i] : reference.p_WF[i];
     const Eigen::Vector3d v_WF_des = reference.stance[i] ? Eigen::Vector3d::Zero() : reference.v_WF[i];
     const model::LegIkResult ik = leg_ik_.solve(leg, R_d.transpose() * (p_WF_des - p_WB_des), model::kInwardKnees[i]);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -114,6 +115,9 @@ void CrawlPlanner::configure(const CrawlConfig& c, const sim::Terrain* terrain) 
           c.early_contact_fraction, "must be in [0, 1)");
   require(finite_non_negative(c.search_depth_m), "search_depth_m", c.search_depth_m, "must be >= 0");
   require(finite_positive(c.search_speed_m_s), "search_speed_m_s", c.search_speed_m_s, "must be > 0");
+  require(finite_non_negative(c.unload_duration_s) && c.unload_duration_s <= c.shift_duration_s, "unload_duration_s",
+          c.unload_duration_s, "must be >= 0 and at most shift_duration_s");
+  require(finite_non_negative(c.load_duration_s), "load_duration_s", c.load_duration_s, "must be >= 0");
   require(c.mu > 0.0 && c.mu <= 2.0, "mu", c.mu, "must be in (0, 2]");
   require(c.plane_window >= 3 && c.plane_window <= SidePlaneEstimator::kMaxWindow, "plane_window", c.plane_window,
           "must be in [3, 16]");
@@ -144,6 +148,7 @@ void CrawlPlanner::reset() {
     n_W_[i] = Eigen::Vector3d::UnitZ();
     stance_[i] = true;
     steps_per_leg_[i] = 0;
+    touch_down_t_[i] = -std::numeric_limits<double>::infinity();
   }
   for (auto& plane : planes_) plane.reset(config_.plane_window, config_.plane_min_spread_m);
 
@@ -366,6 +371,12 @@ void CrawlPlanner::advance_gait(double t, const BaseState& base) {
   switch (phase_) {
     case Phase::kShift:
       if (t >= segment_.end()) {
+        // The swing starts where the foot is, not at the foothold of its touch-down: a stance foot
+        // creeps by millimetres, and an impedance pulled towards the old foothold would drag the
+        // foot along the terrain while it still touches it.
+        SwingPlan plan = swing_.plan();
+        plan.p_start_W = kinematics_.p_WF()[at(swing_leg_)];
+        swing_.plan(plan);
         stance_[at(swing_leg_)] = false;
         swing_t0_ = t;
         phase_ = Phase::kSwing;
@@ -390,6 +401,7 @@ void CrawlPlanner::touch_down(double t, const Eigen::Vector3d& p_WF) {
   const Leg leg = swing_leg_;
   foothold_W_[at(leg)] = p_WF;
   stance_[at(leg)] = true;
+  touch_down_t_[at(leg)] = t;
   ++steps_per_leg_[at(leg)];
   ++steps_completed_;
   if (terrain_) {
@@ -568,6 +580,7 @@ void CrawlPlanner::fill(double t, std::uint64_t tick, PlannerReference& out) con
   out.gait_phase = 0.0;
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     out.mu[i] = config_.mu;
+    out.load_fraction[i] = 1.0;
     out.n_W[i] = n_W_[i];
     out.v_WF[i].setZero();
     out.a_WF[i].setZero();
@@ -607,6 +620,18 @@ void CrawlPlanner::fill(double t, std::uint64_t tick, PlannerReference& out) con
   if (phase_ == Phase::kSwing) within = (config_.shift_duration_s + t - swing_t0_) / step_s;
   out.gait_phase = (cycle_leg_ + std::clamp(within, 0.0, 1.0 - 1e-9)) / kNumLegs;
   const std::size_t swing = at(swing_leg_);
+  if (mode_ != PlannerMode::kHalted) {  // halted: every stance foot keeps its full load
+    const auto ramp = [](double elapsed, double duration) {
+      return duration > 0.0 ? std::max(kMinLoadFraction, min_jerk(elapsed, 0.0, duration).s) : 1.0;
+    };
+    for (std::size_t i = 0; i < kNumLegs; ++i) {
+      if (stance_[i]) out.load_fraction[i] = ramp(t - touch_down_t_[i], config_.load_duration_s);
+    }
+    if (phase_ == Phase::kShift && stance_[swing]) {
+      out.load_fraction[swing] =
+          std::min(out.load_fraction[swing], ramp(segment_.end() - t, config_.unload_duration_s));
+    }
+  }
   if (!stance_[swing]) {
     out.n_W[swing] = swing_target_n_W_;
     if (swing_held_) {

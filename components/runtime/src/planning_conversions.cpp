@@ -23,6 +23,7 @@ void to_msg(const PlannerReference& in, msg::PlannerReference& out) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     detail::assign(out.contact_normal()[leg], in.n_W[leg]);
     out.friction_coefficient()[leg] = in.mu[leg];
+    out.load_fraction()[leg] = in.load_fraction[leg];
     detail::assign(out.foot_position()[leg], in.p_WF[leg]);
     detail::assign(out.foot_velocity()[leg], in.v_WF[leg]);
     detail::assign(out.foot_acceleration()[leg], in.a_WF[leg]);
@@ -43,9 +44,13 @@ ConversionResult from_msg(const msg::PlannerReference& in, PlannerReference& out
   check.finite(in.foot_position(), "foot_position");
   check.finite(in.foot_velocity(), "foot_velocity");
   check.finite(in.foot_acceleration(), "foot_acceleration");
+  check.finite(in.load_fraction(), "load_fraction");
   for (int leg = 0; leg < kNumLegs && check.ok(); ++leg) {
     if (!in.stance()[leg]) continue;
     check.in_range(in.friction_coefficient()[leg], 0.0, kMaxFrictionCoefficient, "friction_coefficient");
+    if (!(in.load_fraction()[leg] > 0.0 && in.load_fraction()[leg] <= 1.0)) {
+      check.fail(ConversionStatus::kOutOfRange, "load_fraction");
+    }
     const double norm = detail::from_msg(in.contact_normal()[leg]).norm();
     if (std::abs(norm - 1.0) > kNormalTolerance) check.fail(ConversionStatus::kOutOfRange, "contact_normal");
   }
@@ -65,6 +70,7 @@ ConversionResult from_msg(const msg::PlannerReference& in, PlannerReference& out
     const Eigen::Vector3d n = detail::from_msg(in.contact_normal()[leg]);
     reference.n_W[leg] = in.stance()[leg] ? n.normalized() : n;
     reference.mu[leg] = in.friction_coefficient()[leg];
+    reference.load_fraction[leg] = in.stance()[leg] ? in.load_fraction()[leg] : 1.0;
     reference.p_WF[leg] = detail::from_msg(in.foot_position()[leg]);
     reference.v_WF[leg] = detail::from_msg(in.foot_velocity()[leg]);
     reference.a_WF[leg] = detail::from_msg(in.foot_acceleration()[leg]);

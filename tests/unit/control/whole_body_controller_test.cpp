@@ -99,6 +99,42 @@ TEST_F(WbcTest, FeasibleWrenchIsReproduced) {
       << "desired " << report_.desired_wrench.transpose() << "\nachieved " << report_.achieved_wrench.transpose();
 }
 
+TEST_F(WbcTest, HandoverMovesTheLoadOffAFootContinuously) {
+  // The planner's unloading ramp before LH lifts: the CoM stands on the LF-RH diagonal, so LF, RF
+  // and RH can carry the robot alone. As LH's load fraction goes from 1 to the smallest one, its
+  // force must fall steadily to nearly nothing while the feet still carry the whole weight.
+  WbcConfig config;
+  config.f_min_N = 0.0;
+  WholeBodyController wbc(model_, map_spec_, config);
+  stand(wbc);
+  const auto lh = static_cast<std::size_t>(index(Leg::LH));
+  const double weight_N = wbc.mass() * 9.81;
+  double first_N = 0.0, previous_N = 0.0, largest_step_N = 0.0;
+  constexpr int kSteps = 250;  // a 0.25 s ramp at 1 kHz
+  for (int k = 0; k <= kSteps; ++k) {
+    const double s = static_cast<double>(k) / kSteps;
+    reference_.load_fraction[lh] = std::max(0.01, 1.0 - s * s * s * (10.0 - 15.0 * s + 6.0 * s * s));
+    ASSERT_EQ(wbc.step(hal_, base_, reference_, command_, report_), WbcStatus::kOk);
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();
+    for (const auto& f : report_.f_W) total += f;
+    EXPECT_NEAR(total.z(), weight_N, 1e-3 * weight_N) << "at load fraction " << reference_.load_fraction[lh];
+    const double lh_N = report_.f_W[lh].z();
+    if (k == 0) first_N = lh_N;
+    if (k > 0) {
+      EXPECT_LE(lh_N, previous_N + 1e-9) << "LH's load rises at tick " << k;
+      largest_step_N = std::max(largest_step_N, previous_N - lh_N);
+    }
+    previous_N = lh_N;
+  }
+  RecordProperty("lh_start_N", std::to_string(first_N));
+  RecordProperty("lh_end_N", std::to_string(previous_N));
+  RecordProperty("largest_step_N", std::to_string(largest_step_N));
+  EXPECT_GT(first_N, 0.2 * weight_N);
+  EXPECT_LT(previous_N, 0.01 * first_N) << "LH still carries load at the end of the ramp";
+  // Spread over the ramp: no tick moves more than 3 % of the load (a switch would move all of it).
+  EXPECT_LT(largest_step_N, 0.03 * first_N);
+}
+
 TEST_F(WbcTest, ForcesStayInsideThePyramidsForRandomReferences) {
   WbcConfig config;
   WholeBodyController wbc(model_, map_spec_, config);

@@ -134,6 +134,13 @@ struct RunChecks {
   double max_com_acceleration_fd_error = 0.0;
   double max_swing_velocity_jump = 0.0;    // same swing leg, consecutive ticks
   double max_orientation_fd_error = 0.0;   // |ω(k) − rotation rate from q|
+  // Force handover: a foot's load fraction next to a stance switch, its largest change per tick
+  // while in stance, and how many lift-offs and touch-downs there were.
+  double max_load_fraction_at_switch = 0.0;
+  double max_load_fraction_step = 0.0;
+  double min_load_fraction = 1.0;
+  int lift_offs = 0;
+  int touch_downs = 0;
 };
 
 RunChecks analyse(const std::vector<PlannerReference>& h, double dt) {
@@ -156,6 +163,24 @@ RunChecks analyse(const std::vector<PlannerReference>& h, double dt) {
       std::array<Eigen::Vector2d, 4> quad;
       for (std::size_t i = 0; i < kNumLegs; ++i) quad[i] = r.p_WF[i].head<2>();
       c.min_shift_margin = std::min(c.min_shift_margin, hull_margin(r.p_WC.head<2>(), quad));
+    }
+    for (std::size_t i = 0; i < kNumLegs; ++i) {
+      if (r.stance[i]) c.min_load_fraction = std::min(c.min_load_fraction, r.load_fraction[i]);
+    }
+    if (k + 1 < h.size() && gait) {
+      for (std::size_t i = 0; i < kNumLegs; ++i) {
+        const PlannerReference& next = h[k + 1];
+        if (r.stance[i] && !next.stance[i]) {
+          ++c.lift_offs;
+          c.max_load_fraction_at_switch = std::max(c.max_load_fraction_at_switch, r.load_fraction[i]);
+        } else if (!r.stance[i] && next.stance[i]) {
+          ++c.touch_downs;
+          c.max_load_fraction_at_switch = std::max(c.max_load_fraction_at_switch, next.load_fraction[i]);
+        } else if (r.stance[i] && next.stance[i]) {
+          c.max_load_fraction_step =
+              std::max(c.max_load_fraction_step, std::abs(next.load_fraction[i] - r.load_fraction[i]));
+        }
+      }
     }
     if (k + 1 < h.size()) {
       c.max_com_acceleration_jump = std::max(c.max_com_acceleration_jump, (h[k + 1].a_WC - r.a_WC).norm());
@@ -220,6 +245,14 @@ class CrawlPlannerTest : public ::testing::Test {
     EXPECT_LT(c.max_com_acceleration_fd_error, 0.03);
     EXPECT_LT(c.max_orientation_fd_error, 1e-4);
     EXPECT_LT(c.max_swing_velocity_jump, 15.0 * dt) << "swing foot velocity jumps";
+    // Handover: every lift-off and touch-down happens at the smallest load fraction, and the
+    // fraction moves at most at a minimum-jerk ramp's peak rate (1.875 / duration).
+    EXPECT_GT(c.lift_offs, 0);
+    EXPECT_GT(c.touch_downs, 0);
+    EXPECT_LE(c.max_load_fraction_at_switch, kMinLoadFraction + 1.875 * dt / config.load_duration_s);
+    EXPECT_GE(c.min_load_fraction, kMinLoadFraction);
+    const double shortest_ramp_s = std::min(config.load_duration_s, config.unload_duration_s);
+    EXPECT_LE(c.max_load_fraction_step, 1.875 * dt / shortest_ramp_s + 1e-9) << "a stance foot's load jumps";
   }
 
   model::Model model_;

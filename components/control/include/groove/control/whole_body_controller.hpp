@@ -19,6 +19,7 @@
 //   ω̇_d = ω̇_ref + Kp_base e(R_d Rᵀ) + Kd_base (ω_ref − ω),  e = log map (rotation vector) (6)
 //   b   = [ m (ẍ_d + g) ; I_G ω̇_d ],  g = (0, 0, 9.81), I_G the composite inertia about the CoM
 //   f   = argmin (A f − b)ᵀ S (A f − b) + α fᵀ W f  s.t. friction pyramids, f_min ≤ n·f ≤ f_max  (7)
+//         a stance foot with load fraction λ < 1 (the planner's handover ramp) gets W / λ² and λ f_min
 //   stance leg i:  τ_i = g_i(q) − J_iᵀ f_i    (quasi-static map plus the leg links' own weight)
 //   swing leg i:   τ_i = g_i(q) + J_iᵀ [Kp_sw (p_d − p) + Kd_sw (v_d − v)]  (Cartesian impedance)
 // with g_i the joint part of the generalized gravity vector (for a tree, the torque that holds
@@ -69,14 +70,23 @@ struct WbcConfig {
   Eigen::Vector3d w_diag{Eigen::Vector3d::Ones()};             // per-foot W (x, y, z in world)
   double f_min_N = 10.0;                                       // normal force bounds, stance feet
   double f_max_N = 1500.0;
-  Eigen::Vector3d kp_swing{Eigen::Vector3d::Zero()};  // N/m, world axes (0: the joint impedance tracks the swing)
-  Eigen::Vector3d kd_swing{Eigen::Vector3d::Zero()};  // N s/m
+  Eigen::Vector3d kp_swing{Eigen::Vector3d::Constant(1500.0)};  // N/m, world axes
+  Eigen::Vector3d kd_swing{Eigen::Vector3d::Constant(80.0)};    // N s/m
   bool base_com_approximation = false;   // the paper's x_com ≈ CoM of the base body
   bool torque_limits_in_qp = false;
   double torque_limit_margin = 1.0;      // fraction of the URDF effort limit used
   double fallback_blend_s = 0.2;         // last feasible forces fade out over this time
   Eigen::Vector3d joint_kp_Nm_rad{Eigen::Vector3d::Constant(150.0)};  // HAA, HFE, KFE of every leg; 0: none
   Eigen::Vector3d joint_kd_Nm_s_rad{Eigen::Vector3d::Constant(6.0)};
+  // false: swing legs get no joint impedance and kp_swing/kd_swing alone track them. Joint-space
+  // stiffness is anisotropic at the foot: a swing foot that meets the terrain before its target is
+  // pushed sideways as well as into it and slides under the light load until the touch-down is
+  // detected; an isotropic Cartesian impedance pushes it along the error only.
+  bool joint_impedance_in_swing = false;
+  // The friction pyramid of each stance foot: false, |f_t1|, |f_t2| ≤ μ f_n (circumscribes the
+  // cone: along its diagonals the pyramid allows √2 μ); true, ≤ μ/√2 f_n (inscribed: every force
+  // inside it is inside the μ cone).
+  bool inscribed_pyramid = false;
 };
 
 enum class WbcStatus : std::uint8_t {

@@ -75,12 +75,15 @@
 // plane_sample_spacing_m adds its new position as a sample and becomes that foothold. μ is the
 // controller's μ (CrawlConfig::mu), never the terrain's.
 //
-// Force handover: the reference cannot ramp a foot's force bound (it has no f_max field). What
-// the planner does instead: a foot leaves the stance set only once the CoM has come to rest at
-// least stability_margin_m inside the triangle of the other three, so the three-foot QP has slack
-// and the desired wrench is the same before and after; a foot rejoins the stance set only when
-// its contact is detected. The per-foot forces still jump at both switches (the four-foot
-// solution loads the leg about to swing); ramping them is left to the controller.
+// Force handover (PlannerReference::load_fraction): a foot leaves the stance set only once the
+// CoM has come to rest at least stability_margin_m inside the triangle of the other three, so the
+// three-foot QP has slack and the desired wrench is the same before and after; a foot rejoins the
+// stance set only when its contact is detected. So that its force does not jump at either switch
+// (a 300 N step on a 50° wall makes the other feet slide for ~10 ms), the foot about to swing
+// has load_fraction ramping 1 → 0 (minimum-jerk) over the last unload_duration_s of the shift,
+// and a foot that touched down ramps 0 → 1 over load_duration_s; the controller moves its force
+// off and on accordingly. Every other stance foot has 1. load_fraction is never below
+// kMinLoadFraction, so a stance foot always has a usable value.
 
 #include <array>
 #include <cstdint>
@@ -130,10 +133,13 @@ struct CrawlConfig {
   // Touch-down
   ContactSource contact_source = ContactSource::kProbability;
   double contact_probability_threshold = 0.5;  // (0, 1]
-  double contact_force_threshold_N = 30.0;     // (> 0)
+  double contact_force_threshold_N = 20.0;     // (> 0)
   double early_contact_fraction = 0.5;         // contacts before this fraction of the swing are ignored, [0, 1)
   double search_depth_m = 0.08;                // (≥ 0)
-  double search_speed_m_s = 0.05;              // peak speed of the search (> 0)
+  double search_speed_m_s = 0.15;              // peak speed of the search (> 0)
+  // Force handover
+  double unload_duration_s = 0.25;             // before a lift-off, within the shift [0, shift_duration_s]
+  double load_duration_s = 0.25;               // after a touch-down (≥ 0)
   // Terrain
   double mu = 0.5;                         // the controller's friction coefficient, (0, 2]
   int plane_window = 10;                   // footholds per side in the plane estimate, [3, 16]
@@ -163,6 +169,10 @@ enum class HaltReason : std::uint8_t {
 
 const char* to_string(CommandStatus status);
 const char* to_string(HaltReason reason);
+
+// The smallest load_fraction a stance foot is given (at the first tick after a touch-down and
+// the last before a lift-off).
+inline constexpr double kMinLoadFraction = 0.01;
 
 class CrawlPlanner {
  public:
@@ -261,6 +271,7 @@ class CrawlPlanner {
   std::array<SidePlaneEstimator, 2> planes_{};  // left (LF, LH), right (RF, RH)
   double stand_up_t0_ = 0.0;
   FootPositions last_sample_W_{};               // each foot's latest plane sample
+  std::array<double, kNumLegs> touch_down_t_{};  // each foot's latest touch-down [s] (load ramp)
 
   // Motion
   PoseSegment segment_;

@@ -46,6 +46,9 @@ struct PlannerReference {
   FootFlags stance{};
   FootPositions n_W{zero_per_foot()};                                    // unit terrain normal per foot
   std::array<double, kNumLegs> mu{};
+  // Stance feet, (0, 1]: 1 = fully loaded; the planner ramps it down before a lift-off and up after
+  // a touch-down, and the controller moves the foot's force off or onto it accordingly.
+  std::array<double, kNumLegs> load_fraction{1.0, 1.0, 1.0, 1.0};
   FootPositions p_WF{zero_per_foot()};                                   // foothold or swing target, m
   FootPositions v_WF{zero_per_foot()};                                   // m/s
   FootPositions a_WF{zero_per_foot()};                                   // m/s²
