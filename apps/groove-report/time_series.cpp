@@ -48,7 +48,7 @@ TimeSeries::TimeSeries(const std::filesystem::path& dir, double rate_hz, std::ui
   forces_ = open("forces.csv", "t_s,tick,qp_status" +
                                    per_leg_columns({"stance", "contact", "des_x_N", "des_y_N", "des_z_N", "act_x_N",
                                                     "act_y_N", "act_z_N", "des_normal_N", "des_tangential_N",
-                                                    "act_normal_N", "act_tangential_N", "margin_N"}));
+                                                    "act_normal_N", "act_tangential_N", "margin_N", "slip_speed_m_s"}));
   qp_ = open("qp.csv", "t_s,tick,qp_status,iterations,solve_time_us");
   // Written only when the recording has estimates: an older run's file must not stand in for them.
   std::filesystem::remove(dir_ / "estimator.csv");
@@ -151,6 +151,7 @@ void TimeSeries::write(std::uint64_t tick, const Row& row) {
         put_nan(f, 2);
       }
       put(f, row.grf->friction_margin_N[i]);
+      put(f, row.truth ? row.truth->v_slip_W[i].norm() : kNan);
     }
     std::fputc('\n', f);
   }

@@ -9,7 +9,8 @@
 //                  <leg>_contact (ground truth), desired force (wbc/grf) and actual force
 //                  (sim/ground_truth) in world axes (N), both decomposed along the planner's
 //                  terrain normal n_W of that tick into a normal component and the norm of the
-//                  tangential remainder (N), the controller's friction margin (N)
+//                  tangential remainder (N), the controller's friction margin (N), the speed of
+//                  the contact point along the terrain (ground truth, m/s)
 //   qp.csv         per wbc/grf tick, never decimated: t_s, tick, qp_status, iterations, solve time (µs)
 //   estimator.csv  per estimator/state tick, only when the recording has that topic: t_s, tick,
 //                  status, estimated and true base position (m) and linear velocity (m/s), world

@@ -29,6 +29,7 @@ Percentiles percentiles(std::vector<double> samples) {
   };
   p.median = at(0.5);
   p.p99 = at(0.99);
+  p.p999 = at(0.999);
   p.max = samples.back();
   return p;
 }
@@ -264,6 +265,9 @@ Summary RunEvaluator::summary() const {
   s.feedback_ticks = feedback_ticks_;
   s.qp_solve_time_us = percentiles(qp_solve_us_);
   s.latency_us = percentiles(latency_us_);
+  const double period_us = 1e6 / config_.rate_hz;
+  s.deadline_misses = static_cast<std::uint64_t>(
+      std::count_if(latency_us_.begin(), latency_us_.end(), [&](double us) { return us > period_us; }));
   return s;
 }
 
@@ -296,9 +300,10 @@ class JsonObject {
 };
 
 std::string percentiles_json(const Percentiles& p) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, "{\"samples\": %llu, \"median\": %.3f, \"p99\": %.3f, \"max\": %.3f}",
-                static_cast<unsigned long long>(p.samples), p.median, p.p99, p.max);
+  char buffer[192];
+  std::snprintf(buffer, sizeof buffer,
+                "{\"samples\": %llu, \"median\": %.3f, \"p99\": %.3f, \"p999\": %.3f, \"max\": %.3f}",
+                static_cast<unsigned long long>(p.samples), p.median, p.p99, p.p999, p.max);
   return buffer;
 }
 
@@ -339,7 +344,8 @@ std::string to_json(const Summary& s) {
       .number("feedback_ratio", s.feedback_ratio, "%.5f")
       .integer("feedback_ticks", s.feedback_ticks)
       .object("qp_solve_time_us", percentiles_json(s.qp_solve_time_us))
-      .object("latency_hal_state_to_wbc_command_us", percentiles_json(s.latency_us));
+      .object("latency_hal_state_to_wbc_command_us", percentiles_json(s.latency_us))
+      .integer("deadline_misses", s.deadline_misses);
   return json.close() + "\n";
 }
 

@@ -444,6 +444,23 @@ TEST(RunEvaluatorTorque, LatencyIsCommandReceiveMinusStateReceiveOfTheSameTick) 
   EXPECT_NEAR(latency.median, 50.0, 1e-9);
   EXPECT_NEAR(latency.p99, 99.0, 1e-9);
   EXPECT_NEAR(latency.max, 100.0, 1e-9);
+  EXPECT_EQ(run->summary().deadline_misses, 0u) << "every command came within the 1 ms period";
+}
+
+TEST(RunEvaluatorTorque, CommandsLaterThanOnePeriodAreDeadlineMisses) {
+  auto run = evaluator(0.0);  // 1 kHz
+  run->add_truth(standing(0));
+  for (std::uint64_t k = 0; k < 1000; ++k) {
+    const std::int64_t state_ns = 1'000'000 * static_cast<std::int64_t>(k);
+    run->add_hal(hal_state(k), state_ns);
+    // every 100th command 1.5 ms late, one exactly on the period (not a miss)
+    const std::int64_t latency_ns = k % 100 == 7 ? 1'500'000 : (k == 500 ? 1'000'000 : 200'000);
+    run->add_command(impedance_command(hal_state(k)), state_ns + latency_ns);
+  }
+  const Summary s = run->summary();
+  EXPECT_EQ(s.deadline_misses, 10u);
+  EXPECT_NEAR(s.latency_us.p999, 1500.0, 1e-9);
+  EXPECT_NEAR(s.latency_us.p99, 1000.0, 1e-9);
 }
 
 // ---------------------------------------------------------------- percentiles

@@ -33,8 +33,10 @@
 //   feed-forward torque and τ_fb = kp (q_des − q) + kd (qd_des − qd) its joint impedance part
 //   evaluated on the hal/state of the tick it answers.
 // - QP solve time (wbc/grf) and hal/state → wbc/command latency (receive times given by the
-//   caller, the same clock for both): median and 99th percentile. Wall-clock figures: not
-//   reproducible between runs, unlike everything else.
+//   caller, the same clock for both): median, 99th and 99.9th percentile; deadline misses = the
+//   commands that came more than one HAL period (1 / rate_hz) after their hal/state, too late for
+//   the next tick of a real-time bridge. Wall-clock figures: not reproducible between runs, unlike
+//   everything else.
 
 #include <array>
 #include <cstdint>
@@ -59,6 +61,7 @@ struct Percentiles {
   std::uint64_t samples = 0;
   double median = 0.0;
   double p99 = 0.0;
+  double p999 = 0.0;
   double max = 0.0;
 };
 
@@ -104,6 +107,7 @@ struct Summary {
   // Wall clock
   Percentiles qp_solve_time_us;
   Percentiles latency_us;
+  std::uint64_t deadline_misses = 0;
 };
 
 // One JSON object, fixed key order and number formats, so two identical runs print identical
