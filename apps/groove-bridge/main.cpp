@@ -213,25 +213,32 @@ int bridge_main(const runtime::CommandLine& command_line) {
     }
     driver_fault = driver_fault || !read_ok;
 
-    // The controller's command: in lockstep the one answering tick k (any command for tick >= k,
-    // valid or not, ends the wait), while a wbc/command writer is matched; else the freshest.
-    const bool wait = clock == ClockMode::kLockstep && command_reader.matched_publishers() > 0;
+    // The controller's command: in lockstep the one answering the newest hal/state put on the wire
+    // (tick k; older when fault injection dropped or held back hal/state k, then perhaps none to
+    // wait for), while a wbc/command writer is matched; else the freshest. The wait ends when a
+    // command for that tick or newer came from DDS, valid or not and whatever fault injection
+    // does to it next (runtime/fault_injection.hpp). Of several commands taken in one tick the one
+    // answering the newest tick is kept: a reordered older one is counted as stale.
+    const std::optional<std::uint64_t> awaited = state_writer.newest_written_tick();
+    const bool wait = clock == ClockMode::kLockstep && command_reader.matched_publishers() > 0 && awaited;
     const auto wait_until = std::chrono::steady_clock::now() + lockstep_timeout;
     bool have_command = false;
-    for (bool answered = false;;) {
+    for (;;) {
       while (command_reader.take(command_msg)) {
         const std::uint64_t tick = command_msg.header().tick();
-        answered = answered || tick >= k;
         const runtime::ConversionResult result = runtime::from_msg(command_msg, incoming);
-        if (result.ok()) {
-          command = incoming;
-          have_command = true;
-        } else {
+        if (!result.ok()) {
           reporter.on_conversion_reject(tick, result.field, runtime::to_string(result.status));
           command_rejects.reject(result, tick);
+        } else if (have_command && incoming.tick < command.tick) {
+          command_rejects.reject_stale(tick);
+        } else {
+          command = incoming;
+          have_command = true;
         }
       }
-      if (!wait || answered) break;
+      const auto received = command_reader.newest_received_tick();
+      if (!wait || (received && *received >= *awaited)) break;
       const auto now = std::chrono::steady_clock::now();
       if (now >= wait_until) {
         if (log_now(++lockstep_timeouts)) {
@@ -299,12 +306,13 @@ int bridge_main(const runtime::CommandLine& command_line) {
   const driver::SafetyOutput& last = safety.output();
   GROOVE_LOG_INFO("stopping after %llu ticks (%.3f s simulated, %.3f s wall, %.1fx real time): mode %s, "
                   "%u watchdog trips, %u rejected commands (%u by the conversion), %u overruns, "
-                  "%llu lockstep timeouts, %llu driver failures; last event: %s",
+                  "%llu lockstep timeouts, %llu driver failures, %llu stale commands ignored; last event: %s",
                   static_cast<unsigned long long>(k), driver.time_s(), wall_s, driver.time_s() / wall_s,
                   bridge::to_string(last.status.mode), last.status.watchdog_trips,
                   last.status.rejected_commands + reporter.conversion_rejects(), reporter.conversion_rejects(),
                   reporter.overruns(), static_cast<unsigned long long>(lockstep_timeouts),
-                  static_cast<unsigned long long>(driver_failures), reporter.last_event());
+                  static_cast<unsigned long long>(driver_failures),
+                  static_cast<unsigned long long>(command_rejects.stale()), reporter.last_event());
   // A final status with the end state, for tools that sample hal/status.
   runtime::to_msg(reporter.report(last), status_msg);
   status_writer.publish(status_msg);

@@ -81,30 +81,27 @@ int estimator_main(const runtime::CommandLine& command_line) {
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference");
   // Slot 0: hal/state of tick k; slot 1: the stance schedule and terrain normals of tick k−1.
   runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout);
-  std::optional<std::uint64_t> next_tick;
-  std::uint64_t newest_tick = 0, estimated = 0, skipped = 0;
+  std::uint64_t estimated = 0, skipped = 0;
   EstimatorStatus last_status = EstimatorStatus::kNotConverged;
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
     // Sleep on the reader that holds the pending tick back (see groove-wbc).
-    const bool schedule_missing = next_tick && *next_tick <= newest_tick && sync.first_missing(*next_tick) == 1;
+    const bool schedule_missing = sync.pending() && sync.first_missing(*sync.pending()) == 1;
     if (schedule_missing) {
       reference_reader.wait(20ms);
     } else {
       hal_reader.wait(20ms);
     }
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
-      sync.offer<0>(sample.tick, sample);
-      newest_tick = sample.tick;
-      if (!next_tick) next_tick = sample.tick;
-    });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) estimator.reset();
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
+                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
     runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
                    [&](const PlannerReference& sample) {
-                     sync.offer<1>(sample.tick, estimation::ContactSchedule{sample.stance, sample.n_W});
+                     return sync.offer<1>(sample.tick, estimation::ContactSchedule{sample.stance, sample.n_W});
                    });
-    while (next_tick && *next_tick <= newest_tick) {
-      const std::uint64_t k = *next_tick;
+    while (const auto pending = sync.pending()) {
+      const std::uint64_t k = *pending;
       const auto status = sync.poll(k, std::chrono::steady_clock::now());
       if (status == runtime::SyncStatus::kWaiting) break;
       if (status == runtime::SyncStatus::kTimedOut && ++skipped % 1000 == 1) {
@@ -129,7 +126,7 @@ int estimator_main(const runtime::CommandLine& command_line) {
                           : state.status == EstimatorStatus::kOk          ? ProcessState::kRunning
                                                                           : ProcessState::kDegraded);
       // A lost or rejected hal/state leaves a newer sample in the slot: continue after it.
-      next_tick = sync.tick<0>() + 1;
+      sync.answered(sync.tick<0>());
     }
   }
   GROOVE_LOG_INFO("stopping: %llu ticks estimated, %llu without schedule; rejected %llu hal/state, %llu reference",

@@ -3,6 +3,10 @@
 // state of tick k (estimator/state, or sim/ground_truth with --state-source ground-truth:
 // simulation only) and the latest operator/command (latched; each new sample is submitted once).
 // While idle it still publishes every tick (mode kIdle), so a lockstep chain never waits on it.
+// When hal/status shows the bridge leaving active (watchdog trip, damping or e-stop request,
+// fault) the planner goes back to idle: its reference is then the measured robot, and a later
+// stand rises from wherever the damped robot came to rest instead of resuming a plan the robot
+// did not follow (README "Faults").
 
 #include <chrono>
 #include <optional>
@@ -64,6 +68,8 @@ ShellConfig load_config(const runtime::Parameters& p) {
   g.early_contact_fraction = p.get_double("touch_down.early_contact_fraction", {0.0, 0.99});
   g.search_depth_m = p.get_double("touch_down.search_depth_m", {0.0, 0.3});
   g.search_speed_m_s = p.get_double("touch_down.search_speed_m_s", {0.005, 1.0});
+  g.unload_duration_s = p.get_double("handover.unload_duration_s", {0.0, 10.0});
+  g.load_duration_s = p.get_double("handover.load_duration_s", {0.0, 10.0});
   if (const std::string file = p.get_string("terrain.file"); !file.empty()) {
     c.terrain_file = p.get_existing_path("terrain.file");
   }
@@ -141,6 +147,7 @@ int planner_main(const runtime::CommandLine& command_line) {
   runtime::HeartbeatPublisher heartbeat(participant, "groove-planner", 1.0 / config.planner.rate_hz);
   runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
   runtime::Subscriber<msg::OperatorCommand> command_reader(participant, runtime::topics::kOperatorCommand);
+  runtime::Subscriber<msg::HalStatus> status_reader(participant, runtime::topics::kHalStatus);
   std::optional<runtime::Subscriber<msg::EstimatorState>> estimate_reader;
   std::optional<runtime::Subscriber<msg::GroundTruth>> truth_reader;
   if (source == "estimator") {
@@ -169,18 +176,20 @@ int planner_main(const runtime::CommandLine& command_line) {
   GroundTruth truth;
   OperatorCommand command;
   PlannerReference reference;
-  runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command");
+  msg::HalStatus status_msg;
+  HalStatus bridge_status;
+  bool bridge_active = false;
+  runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command"),
+      status_rejects("hal/status");
 
   runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout);
-  std::optional<std::uint64_t> next_tick;  // oldest hal/state tick not answered yet
-  std::uint64_t newest_tick = 0;
   std::uint64_t published = 0, skipped = 0;
   PlannerMode last_mode = planner.mode();
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
     // Sleep on the reader that holds the pending tick back (in lockstep the robot waits for it).
-    const bool base_missing = next_tick && *next_tick <= newest_tick && sync.first_missing(*next_tick) == 1;
+    const bool base_missing = sync.pending() && sync.first_missing(*sync.pending()) == 1;
     if (base_missing && estimate_reader) {
       estimate_reader->wait(20ms);
     } else if (base_missing) {
@@ -188,24 +197,32 @@ int planner_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
-      sync.offer<0>(sample.tick, sample);
-      newest_tick = sample.tick;
-      if (!next_tick) next_tick = sample.tick;
-    });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) planner.reset();
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
+                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
     if (estimate_reader) {
       runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
-                     [&](const BaseState& sample) { sync.offer<1>(sample.tick, sample); });
+                     [&](const BaseState& sample) { return sync.offer<1>(sample.tick, sample); });
     } else {
       runtime::drain(*truth_reader, truth_msg, truth, base_rejects, [&](const GroundTruth& sample) {
-        sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
+        return sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
       });
     }
     runtime::drain(command_reader, command_msg, command, command_rejects,
                    [&](const OperatorCommand& sample) { submit(planner, sample, "operator"); });
+    runtime::drain(status_reader, status_msg, bridge_status, status_rejects, [&](const HalStatus& status) {
+      const bool active = status.mode == HalMode::kActive;
+      if (bridge_active && !active && planner.mode() != PlannerMode::kIdle) {
+        GROOVE_LOG_WARN("tick %llu: the bridge left active (%s): %s -> idle", static_cast<unsigned long long>(status.tick),
+                        status.last_event.data(), to_string(planner.mode()));
+        planner.reset();
+        last_mode = planner.mode();
+      }
+      bridge_active = active;
+    });
     // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout.
-    while (next_tick && *next_tick <= newest_tick) {
-      const std::uint64_t k = *next_tick;
+    while (const auto pending = sync.pending()) {
+      const std::uint64_t k = *pending;
       const auto status = sync.poll(k, std::chrono::steady_clock::now());
       if (status == runtime::SyncStatus::kWaiting) break;
       if (status == runtime::SyncStatus::kTimedOut) {
@@ -214,7 +231,7 @@ int planner_main(const runtime::CommandLine& command_line) {
                           static_cast<unsigned long long>(k), sync.first_missing(k),
                           static_cast<unsigned long long>(skipped));
         }
-        next_tick = k + 1;
+        sync.answered(k);
         continue;
       }
       const HalState& hal_k = sync.get<0>();
@@ -239,7 +256,7 @@ int planner_main(const runtime::CommandLine& command_line) {
       heartbeat.set_state(planner.mode() == PlannerMode::kIdle     ? ProcessState::kReady
                           : planner.mode() == PlannerMode::kHalted ? ProcessState::kDegraded
                                                                    : ProcessState::kRunning);
-      next_tick = k + 1;
+      sync.answered(k);
     }
   }
   GROOVE_LOG_INFO("stopping: %llu references published, %llu ticks skipped, %llu steps, %.3f m; rejected %llu "

@@ -63,6 +63,8 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.idle_damping = p.get_double("wbc.idle_damping_Nm_s_rad", {0.0, 1e3});
   c.wbc.joint_kp_Nm_rad = p.get_vector3("wbc.joint_kp_Nm_rad", gain);
   c.wbc.joint_kd_Nm_s_rad = p.get_vector3("wbc.joint_kd_Nm_s_rad", gain);
+  c.wbc.joint_impedance_in_swing = p.get_bool("wbc.joint_impedance_in_swing");
+  c.wbc.inscribed_pyramid = p.get_bool("wbc.inscribed_pyramid");
   p.require_all_used();
   return c;
 }
@@ -110,15 +112,13 @@ int wbc_main(const runtime::CommandLine& command_line) {
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference"), base_rejects("base state");
 
   runtime::TickSynchronizer<HalState, BaseState, PlannerReference> sync({0, 0, 0}, config.input_timeout);
-  std::optional<std::uint64_t> next_tick;   // oldest hal/state tick not answered yet
-  std::uint64_t newest_tick = 0;
   std::uint64_t computed = 0, idle = 0, skipped = 0;
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
     // Sleep on the reader that holds the pending tick back, so the tick goes out as soon as its
     // last input arrives (in lockstep the whole robot waits for this process).
-    const std::size_t missing = next_tick && *next_tick <= newest_tick ? sync.first_missing(*next_tick) : 0;
+    const std::size_t missing = sync.pending() ? sync.first_missing(*sync.pending()) : 0;
     if (missing == 1 && estimate_reader) {
       estimate_reader->wait(20ms);
     } else if (missing == 1) {
@@ -128,25 +128,23 @@ int wbc_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
-      sync.offer<0>(sample.tick, sample);
-      newest_tick = sample.tick;
-      if (!next_tick) next_tick = sample.tick;
-    });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) controller.reset();
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
+                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
     runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
-                   [&](const PlannerReference& sample) { sync.offer<2>(sample.tick, sample); });
+                   [&](const PlannerReference& sample) { return sync.offer<2>(sample.tick, sample); });
     if (estimate_reader) {
       runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
-                     [&](const BaseState& sample) { sync.offer<1>(sample.tick, sample); });
+                     [&](const BaseState& sample) { return sync.offer<1>(sample.tick, sample); });
     } else {
       runtime::drain(*truth_reader, truth_msg, truth, base_rejects, [&](const GroundTruth& sample) {
-        sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
+        return sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
       });
     }
     // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout
     // (the bridge's safety layer handles the missing command).
-    while (next_tick && *next_tick <= newest_tick) {
-      const std::uint64_t k = *next_tick;
+    while (const auto pending = sync.pending()) {
+      const std::uint64_t k = *pending;
       const auto status = sync.poll(k, std::chrono::steady_clock::now());
       if (status == runtime::SyncStatus::kWaiting) break;
       if (status == runtime::SyncStatus::kTimedOut) {
@@ -155,7 +153,7 @@ int wbc_main(const runtime::CommandLine& command_line) {
                           static_cast<unsigned long long>(k), sync.first_missing(k),
                           static_cast<unsigned long long>(skipped));
         }
-        next_tick = k + 1;
+        sync.answered(k);
         continue;
       }
       const HalState& hal_k = sync.get<0>();
@@ -187,7 +185,7 @@ int wbc_main(const runtime::CommandLine& command_line) {
       heartbeat.set_last_tick(tick);
       heartbeat.set_state(usable ? ProcessState::kRunning : ProcessState::kReady);
       // A lost or rejected hal/state leaves a newer sample in the slot: continue after it.
-      next_tick = sync.tick<0>() + 1;
+      sync.answered(sync.tick<0>());
     }
   }
   GROOVE_LOG_INFO("stopping: %llu ticks controlled, %llu idle, %llu skipped; rejected %llu hal/state, %llu reference, "

@@ -2,9 +2,14 @@
 // Typed publishers and subscribers over one TopicSpec (topics.hpp). Entities are created once at
 // set-up; publish()/take() do no string lookups and no type erasure, and with the preallocated
 // history and fixed-size messages they do not allocate in groove's code.
+//
+// With GROOVE_FAULTS naming the topic (fault_injection.hpp), publish() or take() passes the samples
+// through a FaultInjector; its counts are logged when the endpoint is destroyed.
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -17,6 +22,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "groove/runtime/fault_injection.hpp"
+#include "groove/runtime/log.hpp"
 #include "groove/runtime/participant.hpp"
 #include "groove/runtime/qos.hpp"
 #include "groove/runtime/topics.hpp"
@@ -40,6 +47,25 @@ bool poll_until(Predicate done, std::chrono::nanoseconds timeout) {
   }
   return true;
 }
+
+template <class Message>
+std::unique_ptr<FaultInjector<Message>> make_injector(std::string_view topic, FaultDirection direction) {
+  const std::optional<FaultSpec> spec = faults_from_environment(topic, direction);
+  if (!spec) return nullptr;
+  GROOVE_LOG_WARN("fault injection on %s (%s): %s", std::string(topic).c_str(),
+                  direction == FaultDirection::kIn ? "in" : "out", spec->describe().c_str());
+  return std::make_unique<FaultInjector<Message>>(*spec);
+}
+
+template <class Message>
+void log_fault_counts(std::string_view topic, const FaultInjector<Message>* injector) {
+  if (injector == nullptr) return;
+  const FaultCounts& c = injector->counts();
+  GROOVE_LOG_INFO("fault injection on %s: %llu samples, %llu dropped, %llu corrupted, %llu reordered",
+                  std::string(topic).c_str(), static_cast<unsigned long long>(c.samples),
+                  static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.corrupted),
+                  static_cast<unsigned long long>(c.reordered));
+}
 }  // namespace detail
 
 template <class Message>
@@ -56,8 +82,12 @@ class Publisher {
                                "' (with security on: is this process allowed to publish it?)");
     }
     source_ = participant.name().substr(0, 31);
+    topic_name_ = spec.name;
+    injector_ = detail::make_injector<Message>(spec.name, FaultDirection::kOut);
+    if (injector_) out_ = std::make_unique<Message>();
   }
   ~Publisher() {
+    detail::log_fault_counts(topic_name_, injector_.get());
     if (publisher_ != nullptr) {
       publisher_->delete_contained_entities();
       participant_.dds().delete_publisher(publisher_);
@@ -67,14 +97,25 @@ class Publisher {
   Publisher& operator=(const Publisher&) = delete;
 
   // Fills header.source and header.sequence_number, then writes. The caller sets stamp and tick.
-  // False when DDS did not accept the sample.
+  // False when DDS did not accept the sample. With fault injection the samples that are due are
+  // written instead (none when this one is dropped or held back); false when one of them failed.
   bool publish(Message& message) {
     message.header().source(source_);
     message.header().sequence_number(sequence_number_);
-    const bool written = writer_->write(&message);
-    if (written) ++sequence_number_;
+    if (!injector_) {
+      const bool written = write(message);
+      if (written) ++sequence_number_;
+      return written;
+    }
+    ++sequence_number_;  // a sample the injection loses leaves a gap, as on a lossy link
+    injector_->push(message);
+    bool written = true;
+    while (injector_->pop(*out_)) written = write(*out_) && written;
     return written;
   }
+
+  // Header tick of the newest sample written to DDS (after fault injection); nullopt before the first.
+  std::optional<std::uint64_t> newest_written_tick() const { return newest_written_tick_; }
 
   int matched_subscribers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -89,9 +130,22 @@ class Publisher {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  bool write(Message& message) {
+    const bool written = writer_->write(&message);
+    if (written) {
+      const std::uint64_t tick = message.header().tick();
+      if (!newest_written_tick_ || tick > *newest_written_tick_) newest_written_tick_ = tick;
+    }
+    return written;
+  }
+
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::string source_;
+  std::string_view topic_name_;
   std::uint32_t sequence_number_ = 0;
+  std::optional<std::uint64_t> newest_written_tick_;
+  std::unique_ptr<FaultInjector<Message>> injector_;
+  std::unique_ptr<Message> out_;  // a sample the injector hands on
 };
 
 template <class Message>
@@ -107,8 +161,12 @@ class Subscriber {
       throw std::runtime_error("cannot create a reader for '" + std::string(spec.name) +
                                "' (with security on: is this process allowed to subscribe to it?)");
     }
+    topic_name_ = spec.name;
+    injector_ = detail::make_injector<Message>(spec.name, FaultDirection::kIn);
+    if (injector_) in_ = std::make_unique<Message>();
   }
   ~Subscriber() {
+    detail::log_fault_counts(topic_name_, injector_.get());
     if (subscriber_ != nullptr) {
       subscriber_->delete_contained_entities();
       participant_.dds().delete_subscriber(subscriber_);
@@ -117,14 +175,20 @@ class Subscriber {
   Subscriber(const Subscriber&) = delete;
   Subscriber& operator=(const Subscriber&) = delete;
 
-  // Takes the oldest unread sample into `out`; false when there is none.
+  // Takes the oldest unread sample into `out`; false when there is none. With fault injection:
+  // the oldest sample the injector hands on, fed with what DDS has delivered.
   bool take(Message& out) {
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return true;
+    if (!injector_) return take_from_dds(out);
+    while (!injector_->pop(out)) {
+      if (!take_from_dds(*in_)) return false;
+      injector_->push(*in_);
     }
-    return false;
+    return true;
   }
+
+  // Header tick of the newest sample DDS delivered to this reader (before fault injection);
+  // nullopt before the first. A lockstep bridge knows from it that tick k was answered.
+  std::optional<std::uint64_t> newest_received_tick() const { return newest_received_tick_; }
 
   // Takes every unread sample and keeps the newest in `out`; false when there was none.
   bool take_latest(Message& out) {
@@ -158,7 +222,22 @@ class Subscriber {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  bool take_from_dds(Message& out) {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::uint64_t tick = out.header().tick();
+      if (!newest_received_tick_ || tick > *newest_received_tick_) newest_received_tick_ = tick;
+      return true;
+    }
+    return false;
+  }
+
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::string_view topic_name_;
+  std::optional<std::uint64_t> newest_received_tick_;
+  std::unique_ptr<FaultInjector<Message>> injector_;
+  std::unique_ptr<Message> in_;  // a sample DDS delivered, before the injector
 };
 
 }  // namespace groove::runtime
