@@ -26,18 +26,24 @@ subscribes[bridge]="wbc/command system/mode sim/disturbance"
 publishes[estimator]="estimator/state system/heartbeat"
 subscribes[estimator]="hal/state planner/reference"
 publishes[planner]="planner/reference system/heartbeat"
-subscribes[planner]="estimator/state hal/state operator/command sim/ground_truth"
+subscribes[planner]="estimator/state hal/state hal/status operator/command sim/ground_truth"
 publishes[wbc]="wbc/command wbc/grf system/heartbeat"
 subscribes[wbc]="estimator/state hal/state planner/reference sim/ground_truth"
 publishes[recorder]="system/heartbeat"
 subscribes[recorder]="*"
 publishes[launch]=""
 subscribes[launch]="system/heartbeat"
+publishes[scenario]="system/mode system/heartbeat"
+subscribes[scenario]="hal/state estimator/state planner/reference wbc/command wbc/grf sim/ground_truth"
 publishes[operator]="system/mode operator/command sim/disturbance"
 subscribes[operator]="system/heartbeat hal/status"
 
+# The list is split by read, not by an unquoted expansion: that would expand the recorder's '*' into
+# the file names of the current folder.
 topics_xml() {
-  for topic in $1; do printf '          <topic>%s</topic>\n' "$topic"; done
+  local -a topics
+  read -r -a topics <<< "$1"
+  printf '          <topic>%s</topic>\n' "${topics[@]}"
 }
 
 cat > governance.xml <<GOV

@@ -16,7 +16,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include "groove/runtime/log.hpp"
-#include "message_registry.hpp"
+#include "groove/runtime/message_registry.hpp"
 
 namespace groove::runtime {
 
@@ -149,6 +149,11 @@ Participant::~Participant() {
 
 dds::Topic& Participant::topic(const std::string& topic_name, dds::TypeSupport type) {
   if (participant_->find_type(type.get_type_name()).empty()) {
+    // Endpoints announce their type's TypeInformation but not its complete TypeObject: a Fast DDS
+    // 2.9 participant without groove's types compiled in (fast-discovery-server among them) builds
+    // a DynamicType from every complete TypeObject it discovers and crashes (SIGSEGV in
+    // TypeObjectFactory) on groove's array members.
+    type->auto_fill_type_object(false);
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot register DDS type " + type.get_type_name());
     }
