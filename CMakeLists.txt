@@ -4,6 +4,9 @@ project(groove VERSION 0.1.0 DESCRIPTION "Whole-body GRF control for torque-cont
 option(GROOVE_BUILD_TESTS "Build unit and multi-process tests" ON)
 option(GROOVE_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
 option(GROOVE_WERROR "Treat warnings as errors (on in CI)" OFF)
+# Instrumented configurations, each in its own build folder (see cmake/GrooveHelpers.cmake):
+option(GROOVE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (make test-asan)" OFF)
+option(GROOVE_FUZZ "Build the libFuzzer targets of tests/fuzz; needs clang (make fuzz, make fuzz-ci)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,6 +32,7 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense su
 find_program(GROOVE_FASTDDSGEN fastddsgen REQUIRED)
 
 include(cmake/GrooveHelpers.cmake)
+groove_enable_instrumentation()  # GROOVE_SANITIZE / GROOVE_FUZZ; nothing in the default build
 
 add_subdirectory(idl)
 groove_add_subdirectories(components)
@@ -40,6 +44,11 @@ if(GROOVE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(GROOVE_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 groove_finalize_benchmarks()

@@ -2,6 +2,11 @@
 #   make test   install what is missing, build, run the whole test suite through CTest
 #   make demo   install, build, run the main scenario with every component as its own process
 # Other targets: build, bench, clean. BUILD_DIR and JOBS can be overridden.
+# Fuzzing and sanitizers (tests/fuzz/README.md), each in its own build folder:
+#   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each (not in `make test`: the
+#                   clang build of the libraries takes ~23 min cold on 2 cores)
+#   make fuzz       the same for FUZZ_SECONDS each (default 300)
+#   make test-asan  the whole test suite built with ASan + UBSan (gcc), in ASAN_BUILD_DIR
 
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
@@ -10,7 +15,12 @@ SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 # ccache hits across clones in different folders (CI builds a fresh clone).
 export CCACHE_BASEDIR := $(CURDIR)
 
-.PHONY: all deps configure build test demo bench clean
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 300
+FUZZ_CI_SECONDS ?= 8
+ASAN_BUILD_DIR ?= build-asan
+
+.PHONY: all deps configure build test demo bench clean fuzz-configure fuzz-build fuzz fuzz-ci test-asan
 
 all: build
 
@@ -36,3 +46,51 @@ bench: build
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+
+# libFuzzer needs clang; Debian's clang + libclang-rt-14-dev (deploy/install-deps.sh) provide it.
+FUZZ_PROBE = probe=$$(mktemp) && echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }' \
+  | clang++ -x c++ -fsanitize=fuzzer -o $$probe - >/dev/null 2>&1; status=$$?; rm -f $$probe; [ $$status -eq 0 ]
+
+# Debug info holds the build folder, which ccache then hashes: -fdebug-prefix-map makes it relative,
+# so that a clone in another folder (CI) still hits the cache.
+DEBUG_PREFIX_MAP := -fdebug-prefix-map=$(CURDIR)=.
+
+# -O1 -g1 and no NDEBUG: Eigen's size and index checks stay on while fuzzing. Warnings are not
+# errors in the instrumented builds: the default build enforces them, with gcc, for every file;
+# clang's and the sanitizers' extra ones must not stop the fuzzing or the sanitized run.
+fuzz-configure: deps
+	@cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 $(DEBUG_PREFIX_MAP)" -DGROOVE_FUZZ=ON -DGROOVE_BUILD_TESTS=OFF \
+	  -DGROOVE_BUILD_BENCHMARKS=OFF -DGROOVE_WERROR=OFF \
+	  > $(FUZZ_BUILD_DIR).configure.log 2>&1 || { cat $(FUZZ_BUILD_DIR).configure.log; exit 1; }
+	@echo "configured $(FUZZ_BUILD_DIR) (log: $(FUZZ_BUILD_DIR).configure.log)"
+
+fuzz-build: fuzz-configure
+	@cmake --build $(FUZZ_BUILD_DIR) --target groove_fuzzers -j $(JOBS)
+
+# One fuzzer at a time, so each gets the budget it is given.
+fuzz: fuzz-build
+	@cd $(FUZZ_BUILD_DIR) && FUZZ_SECONDS=$(FUZZ_SECONDS) ctest -L fuzz --output-on-failure \
+	  --timeout $$(( $(FUZZ_SECONDS) + 300 ))
+
+fuzz-ci:
+	@if $(FUZZ_PROBE); then $(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(FUZZ_CI_SECONDS); \
+	else echo "fuzz-ci: skipped: no clang++ here that links libFuzzer (-fsanitize=fuzzer)"; fi
+
+# -O1 -g1: the optimisation ASan is documented with, and file and line in every report.
+# new_delete_type_mismatch=0: Fast DDS 2.9 deletes its statistics writer (StatisticsWriterImpl,
+# 88 bytes) through a 56-byte base when a DataWriter is deleted (inside libfastrtps, seen with a
+# Publisher closing); every other ASan check stays on.
+ASAN_TEST_OPTIONS ?= new_delete_type_mismatch=0
+# Left out under ASan, for time: the three 2 m crawls (crawl_flat_2m, crawl_vgroove50_*_2m), each
+# about 300 s of lockstep simulation in the normal build, within 900 s limits that ASan's slowdown
+# would exceed. crawl_lockstep_deterministic still runs the same launch (bridge, wbc, planner,
+# scenario) for 0.2 m, twice, under ASan. `make test-asan ASAN_CTEST_EXCLUDE=` runs them too.
+ASAN_CTEST_EXCLUDE ?= ^crawl_.*_2m$$
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG $(DEBUG_PREFIX_MAP)" \
+	  -DGROOVE_SANITIZE=ON -DGROOVE_BUILD_BENCHMARKS=OFF -DGROOVE_WERROR=OFF > $(ASAN_BUILD_DIR).configure.log 2>&1 \
+	  || { cat $(ASAN_BUILD_DIR).configure.log; exit 1; }
+	@cmake --build $(ASAN_BUILD_DIR) -j $(JOBS)
+	@cd $(ASAN_BUILD_DIR) && ASAN_OPTIONS=$(ASAN_TEST_OPTIONS) UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) \
+	  $(if $(ASAN_CTEST_EXCLUDE),-E '$(ASAN_CTEST_EXCLUDE)')

@@ -7,6 +7,31 @@ set(GROOVE_SOURCE_ROOT ${CMAKE_SOURCE_DIR})
 set(GROOVE_EXCLUDE_DIRS "" CACHE STRING
   "Folders (relative to the source root, e.g. hal/sim;tests/unit/sim) left out of a partial build")
 
+# Instrumented builds, each configured in its own folder; the default build is not affected.
+#   GROOVE_SANITIZE  every target with ASan + UBSan (any compiler); a report aborts the program.
+#   GROOVE_FUZZ      clang only: every target with libFuzzer coverage + ASan + UBSan, so the
+#                    fuzzers of tests/fuzz see inside the libraries they call (they add
+#                    -fsanitize=fuzzer when they link).
+# Called from the top level before any target is declared.
+function(groove_enable_instrumentation)
+  set(sanitizers address,undefined)
+  if(GROOVE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "GROOVE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                          "(the compiler here is ${CMAKE_CXX_COMPILER_ID})")
+    endif()
+    set(sanitizers fuzzer-no-link,${sanitizers})
+    # The generated *TypeObject.h has `using namespace eprosima::fastrtps::types;`, whose
+    # operator==(T, const ReturnCode_t&) makes clang's C++20 reversed-operator lookup ambiguous in
+    # fastcdr/Cdr.h when Cdr.h comes after it (gcc accepts it). Cdr.h first in every file avoids it.
+    add_compile_options(-include fastcdr/Cdr.h)
+  elseif(NOT GROOVE_SANITIZE)
+    return()
+  endif()
+  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endfunction()
+
 # Adds every immediate child folder of PARENT that has a CMakeLists.txt, in name order.
 function(groove_add_subdirectories parent)
   file(RELATIVE_PATH parent_from_root ${GROOVE_SOURCE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR}/${parent})

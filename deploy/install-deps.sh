@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   cmake g++ make ccache pkg-config iproute2
+  # fuzzing (tests/fuzz): clang 14 and its libFuzzer + sanitizer runtimes
+  clang libclang-rt-14-dev
   # middleware: Fast DDS, its IDL generator (Java) and CLI tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # algorithms

@@ -65,7 +65,7 @@ class Reader {
   void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail(key, "value '" + text(node) + "' is not a map");
     for (const auto& entry : node) {
-      const std::string name = entry.first.as<std::string>();
+      const std::string name = text(entry.first);  // a key that is not a string is unknown too
       if (allowed.count(name) == 0) fail(key.empty() ? name : key + "." + name, "unknown key");
     }
   }
@@ -122,7 +122,7 @@ ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const st
     const YAML::Node environment = node["environment"];
     if (!environment.IsMap()) reader.fail(at + ".environment", "value '" + Reader::text(environment) + "' is not a map");
     for (const auto& entry : environment) {
-      const std::string name = entry.first.as<std::string>();
+      const std::string name = reader.string(entry.first, at + ".environment");
       spec.environment[name] = reader.string(entry.second, at + ".environment." + name);
     }
   }

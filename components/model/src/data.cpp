@@ -23,6 +23,9 @@ Data::Data(const Model& model) {
   D_inv.assign(n_bodies, 0.0);
   u.assign(n_bodies, 0.0);
   u_base.setZero();
+  // Eigen leaves an LLT's status unset until compute(), and copying a Data (the planner's state is
+  // copied) reads it: undefined behaviour (UBSan: invalid ComputationInfo). Start from a valid one.
+  D_base.compute(Matrix6d::Identity());
   M = Eigen::MatrixXd::Zero(nv, nv);
   tau = Eigen::VectorXd::Zero(nv);
   g = Eigen::VectorXd::Zero(nv);

@@ -283,11 +283,24 @@ Model parse_urdf(const std::string& xml, const std::string& source_name, const U
   const XmlTree xml_tree = check_xml(xml, fail);
   const urdf::ModelInterfaceSharedPtr parsed = parse_with_urdfdom(xml, fail);
 
+  // tinyxml2 passes an unknown entity ("a&b") through as text where urdfdom's parser does not, so
+  // a name can come back from urdfdom spelt differently.
+  const auto parsed_element = [&](const auto& elements, const char* kind, const std::string& name) -> const auto& {
+    const auto it = elements.find(name);
+    if (it == elements.end() || !it->second) {
+      fail(std::string(kind) + " " + quoted(name), "urdfdom reads this name differently (an '&' in it?)");
+    }
+    return *it->second;
+  };
   TreeSpec tree;
   tree.robot_name = parsed->getName();
   tree.root = xml_tree.root;
-  for (const std::string& name : xml_tree.links) tree.links.push_back(to_link_spec(*parsed->links_.at(name)));
-  for (const std::string& name : xml_tree.joints) tree.joints.push_back(to_joint_spec(*parsed->joints_.at(name)));
+  for (const std::string& name : xml_tree.links) {
+    tree.links.push_back(to_link_spec(parsed_element(parsed->links_, "link", name)));
+  }
+  for (const std::string& name : xml_tree.joints) {
+    tree.joints.push_back(to_joint_spec(parsed_element(parsed->joints_, "joint", name)));
+  }
 
   try {
     return detail::ModelBuilder::build(tree, {options.fixed_base, options.gravity_W});

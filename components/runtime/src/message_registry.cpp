@@ -1,4 +1,4 @@
-#include "message_registry.hpp"
+#include "groove/runtime/message_registry.hpp"
 
 #include <mutex>
 

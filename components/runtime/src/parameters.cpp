@@ -1,5 +1,6 @@
 #include "groove/runtime/parameters.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace groove::runtime {
 namespace {
@@ -31,10 +34,45 @@ std::string scalar_text(const YAML::Node& node) {
   return out.c_str();
 }
 
+// require_all_used() walks every leaf, and an alias of a map is walked once per reference: n
+// maps each aliasing the previous one twice make 2^n leaves out of a few lines. So an alias of a
+// map is rejected when the text is read (aliases of scalars and lists stay allowed). Finds the
+// first one, if any; throws YAML::ParserException on a syntax error, as YAML::Load does.
+class MapAliasFinder : public YAML::EventHandler {
+ public:
+  static std::optional<YAML::Mark> find(const std::string& text) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    MapAliasFinder finder;
+    parser.HandleNextDocument(finder);
+    return finder.found_;
+  }
+
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    if (anchor != YAML::NullAnchor) map_anchors_.push_back(anchor);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    if (!found_ && std::find(map_anchors_.begin(), map_anchors_.end(), anchor) != map_anchors_.end()) found_ = mark;
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapEnd() override {}
+
+ private:
+  std::vector<YAML::anchor_t> map_anchors_;
+  std::optional<YAML::Mark> found_;
+};
+
 void collect_leaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) {
   if (node.IsMap()) {
     for (const auto& entry : node) {
-      const std::string name = entry.first.as<std::string>();
+      // A key that is not a string (`? [a, b]`) keeps its YAML text, so that require_all_used()
+      // reports it as an unknown key instead of letting yaml-cpp's conversion error escape.
+      const std::string name = scalar_text(entry.first);
       collect_leaves(entry.second, prefix.empty() ? name : prefix + "." + name, out);
     }
   } else {
@@ -56,11 +94,17 @@ Parameters Parameters::load(const std::string& path) {
 
 Parameters Parameters::parse(std::string_view yaml_text, std::string source) {
   YAML::Node root;
+  std::optional<YAML::Mark> map_alias;
   try {
     root = YAML::Load(std::string(yaml_text));
+    map_alias = MapAliasFinder::find(std::string(yaml_text));
   } catch (const YAML::ParserException& error) {
     throw ParameterError(source + ":" + std::to_string(error.mark.line + 1) + ":" +
                          std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
+  }
+  if (map_alias) {
+    throw ParameterError(source + ":" + std::to_string(map_alias->line + 1) + ":" +
+                         std::to_string(map_alias->column + 1) + ": an alias of a map is not supported");
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ParameterError(source + ": the top level must be a map of keys");
@@ -80,6 +124,9 @@ void Parameters::apply_override(std::string_view assignment) {
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
+    if (MapAliasFinder::find(value_text)) {
+      throw ParameterError("override '" + std::string(assignment) + "': an alias of a map is not supported");
+    }
   } catch (const YAML::ParserException& error) {
     throw ParameterError("override '" + std::string(assignment) + "': value is not valid YAML: " + error.msg);
   }

@@ -45,7 +45,8 @@ class YamlReader {
   void reject_unknown_keys(const YAML::Node& map, const std::string& path,
                            std::initializer_list<std::string_view> allowed) const {
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      // A key that is not a string (`? [a, b]`) is unknown too, named by its YAML text.
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : value_text(kv.first);
       bool known = false;
       for (std::string_view a : allowed) known = known || key == a;
       if (!known) fail(kv.first, path + "." + key, "unknown key");

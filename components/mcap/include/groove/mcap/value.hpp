@@ -14,6 +14,9 @@ namespace groove::mcap {
 
 struct Value {
   enum class Kind { kBool, kInt, kUint, kFloat, kString, kEnum, kStruct, kList };
+  // Declared, so that clang does not evaluate the implicit one while std::pair<std::string, Value>
+  // below is still incomplete (libstdc++'s pair then fails a completeness static_assert).
+  Value() = default;
   Kind kind = Kind::kStruct;
   bool boolean = false;
   std::int64_t integer = 0;    // kInt, and the numeric value of kEnum

@@ -1,0 +1,4 @@
+launch:
+  name: x
+? [a]
+: 1

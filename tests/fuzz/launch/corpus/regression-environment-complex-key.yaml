@@ -1,0 +1,5 @@
+launch: {name: x}
+processes:
+  - name: a
+    executable: b
+    environment: {? [k] : v}

@@ -1,0 +1,4 @@
+surfaces:
+  - type: flat
+    ? [a]
+    : 1
