@@ -64,7 +64,6 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.wbc.joint_kp_Nm_rad = p.get_vector3("wbc.joint_kp_Nm_rad", gain);
   c.wbc.joint_kd_Nm_s_rad = p.get_vector3("wbc.joint_kd_Nm_s_rad", gain);
   c.wbc.joint_impedance_in_swing = p.get_bool("wbc.joint_impedance_in_swing");
-  c.wbc.inscribed_pyramid = p.get_bool("wbc.inscribed_pyramid");
   p.require_all_used();
   return c;
 }

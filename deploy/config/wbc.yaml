@@ -26,4 +26,3 @@ wbc:
   joint_kd_Nm_s_rad: [6.0, 6.0, 6.0]
   joint_impedance_in_swing: false     # false: swing legs only get kp_swing/kd_swing, isotropic at the foot, so a
                                       #   foot that meets a wall early is pressed into it, not along it
-  inscribed_pyramid: false            # true: friction pyramid |f_t1|, |f_t2| <= mu/sqrt(2) f_n, inside the mu cone

@@ -147,7 +147,7 @@ bool WholeBodyController::build_task(const PlannerReference& reference, const Ei
     contact.p_CF_W = p_WF[i] - p_WC_;
     contact.n_W = reference.n_W[i];
     contact.t1_W = qp::tangent_about_normal(reference.n_W[i], 0.0);
-    contact.mu = config_.inscribed_pyramid ? reference.mu[i] / std::sqrt(2.0) : reference.mu[i];
+    contact.mu = reference.mu[i];
     // Handover: the regulariser of a foot with load fraction λ is W / λ², so the QP moves its share
     // of the wrench onto the other feet (about ∝ λ²) as λ → 0, continuously and in the same way
     // when it rises again; the lower force bound follows λ so that it never forces a load onto it.

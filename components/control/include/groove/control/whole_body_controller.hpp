@@ -83,10 +83,6 @@ struct WbcConfig {
   // pushed sideways as well as into it and slides under the light load until the touch-down is
   // detected; an isotropic Cartesian impedance pushes it along the error only.
   bool joint_impedance_in_swing = false;
-  // The friction pyramid of each stance foot: false, |f_t1|, |f_t2| ≤ μ f_n (circumscribes the
-  // cone: along its diagonals the pyramid allows √2 μ); true, ≤ μ/√2 f_n (inscribed: every force
-  // inside it is inside the μ cone).
-  bool inscribed_pyramid = false;
 };
 
 enum class WbcStatus : std::uint8_t {
