@@ -26,6 +26,7 @@ struct ShellConfig {
   std::string joint_map;
   estimation::EstimatorConfig estimator;
   std::chrono::nanoseconds input_timeout{};
+  std::uint64_t input_slack_ticks = 0;
 };
 
 ShellConfig load_config(const runtime::Parameters& p) {
@@ -37,6 +38,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   e.rate_hz = p.get_double("estimator.rate_hz", {1.0, 10000.0});
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("estimator.input_timeout_s", {1e-3, 60.0})));
+  c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("estimator.input_slack_ticks", 0, 100));
   e.initial_base_position_W = p.get_vector3("estimator.initial_base_position_W", {-1e4, 1e4});
   e.initial_base_yaw_rad = p.get_double("estimator.initial_base_yaw_rad", {-M_PI, M_PI});
   e.gyro_noise_rad_s = p.get_double("estimator.gyro_noise_rad_s", sigma);
@@ -80,7 +82,7 @@ int estimator_main(const runtime::CommandLine& command_line) {
   PlannerReference reference;
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference");
   // Slot 0: hal/state of tick k; slot 1: the stance schedule and terrain normals of tick k−1.
-  runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout);
+  runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout, config.input_slack_ticks);
   std::uint64_t estimated = 0, skipped = 0;
   EstimatorStatus last_status = EstimatorStatus::kNotConverged;
   heartbeat.set_state(ProcessState::kReady);

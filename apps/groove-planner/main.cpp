@@ -9,6 +9,7 @@
 // did not follow (README "Faults").
 
 #include <chrono>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,7 @@ struct ShellConfig {
   std::string contact_source;
   planning::CrawlConfig planner;
   std::chrono::nanoseconds input_timeout{};
+  std::uint64_t input_slack_ticks = 0;
   double scenario_step_length_m = 0.0;
   double scenario_yaw_rate_rad_s = 0.0;
 };
@@ -49,6 +51,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   g.rate_hz = p.get_double("planner.rate_hz", {1.0, 10000.0});
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("planner.input_timeout_s", {1e-3, 60.0})));
+  c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("planner.input_slack_ticks", 0, 100));
   g.max_step_length_m = p.get_double("gait.max_step_length_m", {0.01, 0.5});
   g.max_yaw_rate_rad_s = p.get_double("gait.max_yaw_rate_rad_s", {0.0, 2.0});
   g.step_height_m = p.get_double("gait.step_height_m", {0.01, 0.3});
@@ -70,6 +73,9 @@ ShellConfig load_config(const runtime::Parameters& p) {
   g.search_speed_m_s = p.get_double("touch_down.search_speed_m_s", {0.005, 1.0});
   g.unload_duration_s = p.get_double("handover.unload_duration_s", {0.0, 10.0});
   g.load_duration_s = p.get_double("handover.load_duration_s", {0.0, 10.0});
+  g.max_orientation_error_rad = p.get_double("safe_stop.max_orientation_error_deg", {0.1, 45.0}) * std::numbers::pi / 180.0;
+  g.max_slip_duration_s = p.get_double("safe_stop.max_slip_duration_s", {0.001, 10.0});
+  g.landing_duration_s = p.get_double("safe_stop.landing_duration_s", {0.01, 10.0});
   if (const std::string file = p.get_string("terrain.file"); !file.empty()) {
     c.terrain_file = p.get_existing_path("terrain.file");
   }
@@ -182,7 +188,7 @@ int planner_main(const runtime::CommandLine& command_line) {
   runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command"),
       status_rejects("hal/status");
 
-  runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout);
+  runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout, config.input_slack_ticks);
   std::uint64_t published = 0, skipped = 0;
   PlannerMode last_mode = planner.mode();
   heartbeat.set_state(ProcessState::kReady);

@@ -1,5 +1,5 @@
 // groove-scenario: drives a simulated run and judges it as it goes. It requests the bridge's
-// activation at the first tick (the operator's step in a real start-up), feeds every sample of
+// activation until hal/status reports it active (the operator's step in a real start-up), feeds every sample of
 // sim/ground_truth, planner/reference, wbc/grf, wbc/command, hal/state and estimator/state to
 // the RunEvaluator (components/evaluation), prints a progress line, and ends the run when the
 // crawl is over (the planner is back in stand after crawling), the planner halted, the robot fell
@@ -50,6 +50,7 @@ struct ScenarioConfig {
   bool activate = true;
   double time_limit_s = 0.0;
   double end_hold_s = 0.0;
+  double halt_hold_s = 0.0;
   double progress_interval_s = 0.0;
   double discovery_timeout_s = 0.0;
   bool fail_on_limits = false;
@@ -63,6 +64,7 @@ ScenarioConfig load_config(const runtime::Parameters& p) {
   c.evaluation.settle_s = p.get_double("scenario.settle_s", {0.0, 60.0});
   c.time_limit_s = p.get_double("scenario.time_limit_s", {0.1, 1e5});
   c.end_hold_s = p.get_double("scenario.end_hold_s", {0.0, 60.0});
+  c.halt_hold_s = p.get_double("scenario.halt_hold_s", {0.0, 600.0});
   c.progress_interval_s = p.get_double("scenario.progress_interval_s", {0.1, 1e4});
   c.discovery_timeout_s = p.get_double("scenario.discovery_timeout_s", {0.1, 600.0});
   c.evaluation.fall_tilt_deg = p.get_double("scenario.fall_tilt_deg", {1.0, 90.0});
@@ -159,6 +161,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
   runtime::Subscriber<msg::WbcCommand> command_reader(participant, runtime::topics::kWbcCommand);
   runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
   runtime::Subscriber<msg::EstimatorState> estimate_reader(participant, runtime::topics::kEstimatorState);
+  runtime::Subscriber<msg::HalStatus> status_reader(participant, runtime::topics::kHalStatus);
   runtime::Publisher<msg::ModeRequest> mode_writer(participant, runtime::topics::kSystemMode);
   heartbeat.set_state(ProcessState::kReady);
 
@@ -181,22 +184,6 @@ int scenario_main(const runtime::CommandLine& command_line) {
     throw std::runtime_error("no system/mode reader (groove-bridge) within " + std::to_string(config.discovery_timeout_s) + " s");
   }
 
-  // Activation: as soon as the bridge listens, and again every 0.5 s until its first tick arrives
-  // (the request is volatile: one written before the bridge's reader has matched this writer is
-  // lost). A lockstep bridge with lockstep_start_on_activation holds tick 0 for it, so the run
-  // starts at the same tick every time; once ticks flow no request is repeated.
-  msg::ModeRequest activation;
-  runtime::to_msg(ModeRequest::kActivate, activation);
-  activation.requester("groove-scenario");
-  activation.reason("scenario start");
-  std::optional<Clock::time_point> last_activation;
-  const auto activate_until_ticking = [&](bool ticking) {
-    if (!config.activate || ticking || (last_activation && Clock::now() - *last_activation < 500ms)) return;
-    mode_writer.publish(activation);
-    if (!last_activation) GROOVE_LOG_INFO("activation requested");
-    last_activation = Clock::now();
-  };
-  activate_until_ticking(false);
 
   evaluation::RunEvaluator evaluator(config.evaluation);
   msg::GroundTruth truth_msg;
@@ -205,17 +192,20 @@ int scenario_main(const runtime::CommandLine& command_line) {
   msg::WbcCommand command_msg;
   msg::HalState hal_msg;
   msg::EstimatorState estimate_msg;
+  msg::HalStatus status_msg;
   GroundTruth truth;
   PlannerReference reference;
   GrfReport grf;
   JointCommand command;
   HalState hal;
   BaseState estimate;
-  std::array<runtime::RejectCounter, 6> rejects{runtime::RejectCounter("sim/ground_truth"),
+  HalStatus status;
+  std::array<runtime::RejectCounter, 7> rejects{runtime::RejectCounter("sim/ground_truth"),
                                                 runtime::RejectCounter("planner/reference"),
                                                 runtime::RejectCounter("wbc/grf"), runtime::RejectCounter("wbc/command"),
                                                 runtime::RejectCounter("hal/state"),
-                                                runtime::RejectCounter("estimator/state")};
+                                                runtime::RejectCounter("estimator/state"),
+                                                runtime::RejectCounter("hal/status")};
 
   bool crawled = false;
   std::optional<PlannerMode> mode;
@@ -228,6 +218,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
   std::uint64_t end_tick = std::numeric_limits<std::uint64_t>::max();
   std::optional<std::uint64_t> first_tick;
   const auto hold_ticks = static_cast<std::uint64_t>(std::llround(config.end_hold_s * config.evaluation.rate_hz));
+  const auto halt_hold_ticks = static_cast<std::uint64_t>(std::llround(config.halt_hold_s * config.evaluation.rate_hz));
   const auto limit_ticks = static_cast<std::uint64_t>(std::llround(config.time_limit_s * config.evaluation.rate_hz));
   const auto end_at = [&](EndReason reason, std::uint64_t tick) {
     pending = reason;
@@ -240,6 +231,31 @@ int scenario_main(const runtime::CommandLine& command_line) {
     newest[stream] = std::max(newest[stream].value_or(0), tick);
     return tick <= end_tick;
   };
+  // Activation: as soon as the bridge listens, and again every 0.5 s until hal/status reports the
+  // bridge active (the request is volatile: one written before the bridge's reader has matched
+  // this writer is lost). A lockstep bridge with lockstep_start_on_activation holds tick 0 for it,
+  // so the run starts at the same tick every time. A bridge that ticks already (real time) is
+  // activated only once wbc/command answers its ticks: activating before the controller's first
+  // command trips the watchdog into damping. Once the bridge was active no request is repeated:
+  // a later damping (a watchdog trip) must stay damping.
+  msg::ModeRequest activation;
+  runtime::to_msg(ModeRequest::kActivate, activation);
+  activation.requester("groove-scenario");
+  activation.reason("scenario start");
+  std::optional<Clock::time_point> last_activation;
+  bool bridge_was_active = false;
+  constexpr std::uint64_t kAnsweringLagTicks = 10;
+  const auto controller_answering = [&] {
+    return !newest[4] || (newest[3] && *newest[3] + kAnsweringLagTicks >= *newest[4]);
+  };
+  const auto activate_until_active = [&] {
+    if (!config.activate || bridge_was_active || (last_activation && Clock::now() - *last_activation < 500ms)) return;
+    if (!controller_answering()) return;
+    mode_writer.publish(activation);
+    if (!last_activation) GROOVE_LOG_INFO("activation requested");
+    last_activation = Clock::now();
+  };
+  activate_until_active();
   double next_progress_s = 0.0;
   const auto wall_start = Clock::now();
   std::optional<Clock::time_point> first_truth_wall, end_reached_wall;
@@ -251,7 +267,11 @@ int scenario_main(const runtime::CommandLine& command_line) {
       break;
     }
     truth_reader.wait(20ms);
-    activate_until_ticking(first_truth_wall.has_value());
+    activate_until_active();
+    runtime::drain(status_reader, status_msg, status, rejects[6], [&](const HalStatus& x) {
+      if (x.mode == HalMode::kActive && !bridge_was_active) GROOVE_LOG_INFO("bridge active at tick %llu", static_cast<unsigned long long>(x.tick));
+      bridge_was_active = bridge_was_active || x.mode == HalMode::kActive;
+    });
     runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& x) {
       if (seen(4, x.tick)) evaluator.add_hal(x, since_start_ns());
     });
@@ -275,7 +295,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
         mode = x.mode;
       }
       if (pending != EndReason::kRunning) return;
-      if (x.mode == PlannerMode::kHalted) end_at(EndReason::kHalted, x.tick + hold_ticks);
+      if (x.mode == PlannerMode::kHalted) end_at(EndReason::kHalted, x.tick + halt_hold_ticks);
       if (crawled && x.mode == PlannerMode::kStand) end_at(EndReason::kCrawlEnded, x.tick + hold_ticks);
     });
     runtime::drain(truth_reader, truth_msg, truth, rejects[0], [&](const GroundTruth& x) {

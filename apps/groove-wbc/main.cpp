@@ -28,6 +28,7 @@ struct ShellConfig {
   control::WbcConfig wbc;
   std::int64_t decimation = 1;
   std::chrono::nanoseconds input_timeout{};
+  std::uint64_t input_slack_ticks = 0;
   double idle_damping = 0.0;
 };
 
@@ -40,6 +41,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.decimation = p.get_int("wbc.decimation", 1, 100);
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("wbc.input_timeout_s", {1e-3, 60.0})));
+  c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("wbc.input_slack_ticks", 0, 100));
   c.wbc.kp_com = p.get_vector3("wbc.kp_com", gain);
   c.wbc.kd_com = p.get_vector3("wbc.kd_com", gain);
   c.wbc.kp_base = p.get_vector3("wbc.kp_base", gain);
@@ -110,7 +112,7 @@ int wbc_main(const runtime::CommandLine& command_line) {
   GrfReport report;
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference"), base_rejects("base state");
 
-  runtime::TickSynchronizer<HalState, BaseState, PlannerReference> sync({0, 0, 0}, config.input_timeout);
+  runtime::TickSynchronizer<HalState, BaseState, PlannerReference> sync({0, 0, 0}, config.input_timeout, config.input_slack_ticks);
   std::uint64_t computed = 0, idle = 0, skipped = 0;
   heartbeat.set_state(ProcessState::kReady);
 

@@ -6,6 +6,7 @@ robot:
 estimator:
   rate_hz: 1000.0
   input_timeout_s: 0.5                  # wait this long for the planner's schedule of tick k-1
+  input_slack_ticks: 0                  # accept a schedule this many ticks older (real time; 0 = lockstep)
   initial_base_position_W: [0.0, 0.0, 0.5957]   # m, where the robot starts (world origin convention)
   initial_base_yaw_rad: 0.0             # the world frame's heading: the robot's at start-up
   # IMU: sigma per sample at rate_hz; bias walks per sqrt(s)

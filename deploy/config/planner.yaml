@@ -8,6 +8,7 @@ robot:
 planner:
   rate_hz: 1000.0            # HAL rate: one reference per hal/state tick
   input_timeout_s: 0.5       # wait this long for the inputs of a tick before skipping it
+  input_slack_ticks: 0       # accept inputs this many ticks older (real time; 0 = lockstep: tick k itself)
 gait:                        # crawl order LH, LF, RH, RF; one cycle = 4 x (shift + swing)
   max_step_length_m: 0.25    # bound on the commanded step per cycle (step_length or speed x cycle time)
   max_yaw_rate_rad_s: 0.2
@@ -35,6 +36,10 @@ touch_down:
 handover:                    # a foot's force moves off it before a lift-off and onto it after a touch-down
   unload_duration_s: 0.25    # the last part of the shift (CoM nearly at rest) that unloads the foot about to swing
   load_duration_s: 0.25      # after a touch-down
+safe_stop:                   # while crawling: halt, land the swing foot, hold on four feet, when the stance stops holding the robot
+  max_orientation_error_deg: 2.0      # base orientation vs reference; a walk stays below 0.5 deg (closing notes)
+  max_slip_duration_s: 0.15           # the estimator's "a stance foot slips" without a break; a walk's longest is 0.06 s
+  landing_duration_s: 0.25            # the swing foot's way down to the terrain under it
 terrain:
   file: ""                   # terrain description (hal/sim schema), relative to this file; "" = estimate
   mu: 0.5                    # the controller's friction coefficient (the paper's conservative 0.5)

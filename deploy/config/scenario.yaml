@@ -6,7 +6,8 @@ scenario:
   activate: true             # request activation of the bridge (system/mode) at the first tick
   settle_s: 1.0              # sim time before the figures are judged
   time_limit_s: 400.0        # sim time; the run ends here if nothing else ended it
-  end_hold_s: 1.0            # after the crawl ended (planner back in stand) or halted, judge this much longer
+  end_hold_s: 1.0            # after the crawl ended (planner back in stand), judge this much longer
+  halt_hold_s: 5.0           # after the planner halted: the robot must hold on its feet (no fall) this long
   progress_interval_s: 10.0  # sim time between progress lines
   discovery_timeout_s: 60.0  # wall time to wait for the bridge's ground truth
   fall_tilt_deg: 30.0        # fell: the base tilted more than this

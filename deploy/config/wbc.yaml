@@ -6,6 +6,7 @@ wbc:
   rate_hz: 1000.0            # HAL rate the controller runs at (it answers every hal/state tick)
   decimation: 1              # compute every N-th tick, hold the torques between (6 at an 800 Hz bridge is the paper's 133 Hz)
   input_timeout_s: 0.5       # wait this long for the inputs of a tick before skipping it
+  input_slack_ticks: 0       # accept inputs this many ticks older (real time; 0 = lockstep: tick k itself)
   kp_com: [100.0, 100.0, 100.0]       # 1/s^2, CoM PD (eq. 5), world x y z
   kd_com: [20.0, 20.0, 20.0]          # 1/s
   kp_base: [100.0, 100.0, 100.0]      # 1/s^2, base orientation PD (eq. 6)

@@ -22,13 +22,17 @@ processes:
     ready: started
   - name: estimator
     executable: groove-estimator
+    # in real time every process answers the newest tick with the newest upstream data, up to 5
+    # ticks old (input_slack_ticks), instead of waiting for tick k itself and chasing the clock
+    arguments: [--set, estimator.input_slack_ticks=5]
     config: ../config/estimator.yaml
   - name: planner
     executable: groove-planner
-    arguments: [--auto-start, crawl, --set, scenario.distance_m=2.55]
+    arguments: [--auto-start, crawl, --set, scenario.distance_m=2.55, --set, planner.input_slack_ticks=5]
     config: ../config/planner.yaml
   - name: wbc
     executable: groove-wbc
+    arguments: [--set, wbc.input_slack_ticks=5]
     config: ../config/wbc.yaml
   - name: scenario
     executable: groove-scenario
@@ -37,8 +41,8 @@ processes:
     ends_launch: true
   - name: bridge
     executable: groove-bridge
-    # real time: the bridge starts in damping at once; the scenario activates it when it sees the
-    # ticks, and the planner stands the robot up after the estimator converged
+    # real time: the bridge starts in idle (damping) at once; the scenario activates it once the
+    # controller answers its ticks, and the planner stands the robot up after the estimator converged
     # Sensor noise and biases of a HyQ-class robot (components/estimation/README.md has the
     # reasoning): 80,000-count encoders, differenced velocities, load cells, a tactical-grade IMU.
     arguments: [--driver, sim, --clock, realtime, --set, sim.terrain=terrain_vgroove50.yaml,

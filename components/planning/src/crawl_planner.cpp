@@ -80,6 +80,10 @@ const char* to_string(HaltReason reason) {
     case HaltReason::kStateLost: return "base state lost";
     case HaltReason::kTouchDownNotFound: return "no touch-down within the search depth";
     case HaltReason::kSupportTooSmall: return "support triangle too small for the stability margin";
+    case HaltReason::kTrunkNotHeld:
+      return "the stance does not hold the trunk (base orientation error above the limit): walls too steep or "
+             "friction too low for a three-foot stance";
+    case HaltReason::kStanceFootSliding: return "a stance foot keeps sliding (estimator): friction too low";
   }
   return "unknown";
 }
@@ -118,6 +122,10 @@ void CrawlPlanner::configure(const CrawlConfig& c, const sim::Terrain* terrain) 
   require(finite_non_negative(c.unload_duration_s) && c.unload_duration_s <= c.shift_duration_s, "unload_duration_s",
           c.unload_duration_s, "must be >= 0 and at most shift_duration_s");
   require(finite_non_negative(c.load_duration_s), "load_duration_s", c.load_duration_s, "must be >= 0");
+  require(finite_positive(c.max_orientation_error_rad), "max_orientation_error_rad", c.max_orientation_error_rad,
+          "must be > 0");
+  require(finite_positive(c.max_slip_duration_s), "max_slip_duration_s", c.max_slip_duration_s, "must be > 0");
+  require(finite_positive(c.landing_duration_s), "landing_duration_s", c.landing_duration_s, "must be > 0");
   require(c.mu > 0.0 && c.mu <= 2.0, "mu", c.mu, "must be in (0, 2]");
   require(c.plane_window >= 3 && c.plane_window <= SidePlaneEstimator::kMaxWindow, "plane_window", c.plane_window,
           "must be in [3, 16]");
@@ -162,6 +170,10 @@ void CrawlPlanner::reset() {
   swing_leg_ = kCrawlOrder[0];
   swing_t0_ = 0.0;
   swing_held_ = false;
+  landing_ = false;
+  halt_t_ = 0.0;
+  halt_load_fraction_.fill(1.0);
+  sliding_since_s_.reset();
   held_swing_p_W_.setZero();
   swing_target_n_W_ = Eigen::Vector3d::UnitZ();
   scenario_done_ = false;
@@ -236,6 +248,8 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
       }
       break;
     case PlannerMode::kCrawl: {
+      watch_stance(t, base);
+      if (mode_ == PlannerMode::kHalted) break;
       const bool scenario_end = config_.stop_after_distance_m > 0.0 && !scenario_done_ &&
                                 distance_m_ >= config_.stop_after_distance_m;
       if (scenario_end) {
@@ -247,10 +261,13 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
       break;
     }
     case PlannerMode::kStopping:
-      advance_gait(t, base);
+      watch_stance(t, base);
+      if (mode_ != PlannerMode::kHalted) advance_gait(t, base);
+      break;
+    case PlannerMode::kHalted:
+      if (landing_) advance_landing(t, base);
       break;
     case PlannerMode::kStand:
-    case PlannerMode::kHalted:
       break;
   }
   if (mode_ == PlannerMode::kStand) {
@@ -422,6 +439,11 @@ void CrawlPlanner::touch_down(double t, const Eigen::Vector3d& p_WF) {
 }
 
 void CrawlPlanner::halt(HaltReason reason, double t) {
+  // The load each foot has now, from which the halted reference ramps it back to full.
+  PlannerReference now;
+  fill(t, 0, now);
+  for (std::size_t i = 0; i < kNumLegs; ++i) halt_load_fraction_[i] = stance_[i] ? now.load_fraction[i] : 0.0;
+  halt_t_ = t;
   // Freeze the reference where it is now, at rest.
   const ProfileSample s = min_jerk(t, segment_.t0, segment_.duration);
   const Eigen::Vector3d p = segment_.p0 + s.s * (segment_.p1 - segment_.p0);
@@ -429,12 +451,73 @@ void CrawlPlanner::halt(HaltReason reason, double t) {
   segment_.p0 = segment_.p1 = p;
   segment_.q0 = segment_.q1 = q;
   segment_.rotation_W.setZero();
-  if ((mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping) && !stance_[at(swing_leg_)]) {
-    held_swing_p_W_ = swing_.sample(t - swing_t0_).p_W;
-    swing_held_ = true;
-  }
+  const bool in_swing = (mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping) && !stance_[at(swing_leg_)];
   mode_ = PlannerMode::kHalted;
   halt_reason_ = reason;
+  if (!in_swing) return;
+  const Eigen::Vector3d p_now_W = swing_.sample(t - swing_t0_).p_W;
+  if (reason != HaltReason::kTrunkNotHeld && reason != HaltReason::kStanceFootSliding) {
+    held_swing_p_W_ = p_now_W;
+    swing_held_ = true;
+    return;
+  }
+  // Three feet no longer hold the robot: the swing foot goes the shortest way down, to the nearest
+  // point of the terrain plane under it (perpendicular to a wall, not sliding down it).
+  SwingPlan landing;
+  landing.p_start_W = p_now_W;
+  landing.n_start_W = swing_target_n_W_;
+  const Eigen::Vector3d p_under_W = on_surface(swing_leg_, p_now_W.head<2>(), landing.n_target_W);
+  landing.p_target_W = p_now_W - (p_now_W - p_under_W).dot(landing.n_target_W) * landing.n_target_W;
+  swing_target_n_W_ = landing.n_target_W;
+  landing.height_m = 1e-3;  // no clearance: the shortest way down
+  landing.duration_s = config_.landing_duration_s;
+  landing.search_depth_m = config_.search_depth_m;
+  landing.search_duration_s = search_duration_s();
+  swing_.plan(landing);
+  swing_t0_ = t;
+  landing_ = true;
+}
+
+void CrawlPlanner::watch_stance(double t, const BaseState& base) {
+  const ProfileSample s = min_jerk(t, segment_.t0, segment_.duration);
+  const Eigen::Quaterniond q_ref = exp_times(s.s * segment_.rotation_W, segment_.q0);
+  if (rotation_between(q_ref, base.q_WB).norm() > config_.max_orientation_error_rad) {
+    halt(HaltReason::kTrunkNotHeld, t);
+    return;
+  }
+  if (base.status != EstimatorStatus::kDegraded) {
+    sliding_since_s_.reset();
+    return;
+  }
+  if (!sliding_since_s_) sliding_since_s_ = t;
+  if (t - *sliding_since_s_ >= config_.max_slip_duration_s) halt(HaltReason::kStanceFootSliding, t);
+}
+
+void CrawlPlanner::advance_landing(double t, const BaseState& base) {
+  const Leg leg = swing_leg_;
+  if (contact(leg, base)) {
+    const Eigen::Vector3d& p_WF = kinematics_.p_WF()[at(leg)];
+    foothold_W_[at(leg)] = p_WF;
+    stance_[at(leg)] = true;
+    touch_down_t_[at(leg)] = t;
+    if (terrain_) {
+      const int surface = terrain_->surface_under(p_WF);
+      n_W_[at(leg)] = surface >= 0 ? terrain_->terrain().surface(surface).n_W : swing_target_n_W_;
+    } else {
+      n_W_[at(leg)] = swing_target_n_W_;
+      last_sample_W_[at(leg)] = p_WF;
+    }
+    landing_ = false;
+  } else if (t - swing_t0_ >= swing_.search_end()) {
+    held_swing_p_W_ = swing_.sample(swing_.search_end()).p_W;
+    swing_held_ = true;
+    landing_ = false;
+  }
+}
+
+double CrawlPlanner::search_duration_s() const {
+  return config_.search_depth_m > 0.0 ? kMinJerkPeakRate * config_.search_depth_m / config_.search_speed_m_s
+                                      : 1.0 / config_.rate_hz;
 }
 
 bool CrawlPlanner::contact(Leg leg, const BaseState& base) const {
@@ -461,9 +544,7 @@ void CrawlPlanner::plan_swing(Leg leg, const Eigen::Vector3d& p_WB, const Eigen:
   plan.height_m = config_.step_height_m;
   plan.duration_s = config_.swing_duration_s;
   plan.search_depth_m = config_.search_depth_m;
-  plan.search_duration_s = config_.search_depth_m > 0.0
-                               ? kMinJerkPeakRate * config_.search_depth_m / config_.search_speed_m_s
-                               : 1.0 / config_.rate_hz;
+  plan.search_duration_s = search_duration_s();
   // The target is pulled back towards the old foothold until the leg can follow the whole swing
   // (sampled every tenth of it) from the base pose expected during the swing; stepping in place
   // is the last resort.
@@ -620,10 +701,18 @@ void CrawlPlanner::fill(double t, std::uint64_t tick, PlannerReference& out) con
   if (phase_ == Phase::kSwing) within = (config_.shift_duration_s + t - swing_t0_) / step_s;
   out.gait_phase = (cycle_leg_ + std::clamp(within, 0.0, 1.0 - 1e-9)) / kNumLegs;
   const std::size_t swing = at(swing_leg_);
-  if (mode_ != PlannerMode::kHalted) {  // halted: every stance foot keeps its full load
-    const auto ramp = [](double elapsed, double duration) {
-      return duration > 0.0 ? std::max(kMinLoadFraction, min_jerk(elapsed, 0.0, duration).s) : 1.0;
-    };
+  const auto ramp = [](double elapsed, double duration) {
+    return duration > 0.0 ? std::max(kMinLoadFraction, min_jerk(elapsed, 0.0, duration).s) : 1.0;
+  };
+  if (mode_ == PlannerMode::kHalted) {
+    // Back to full load from where each foot was at the halt (or from its landing), never down.
+    for (std::size_t i = 0; i < kNumLegs; ++i) {
+      if (stance_[i]) {
+        out.load_fraction[i] = std::max(halt_load_fraction_[i],
+                                        ramp(t - std::max(touch_down_t_[i], halt_t_), config_.load_duration_s));
+      }
+    }
+  } else {
     for (std::size_t i = 0; i < kNumLegs; ++i) {
       if (stance_[i]) out.load_fraction[i] = ramp(t - touch_down_t_[i], config_.load_duration_s);
     }

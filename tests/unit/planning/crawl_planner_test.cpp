@@ -513,6 +513,116 @@ TEST_F(CrawlPlannerTest, NoContactWithinTheSearchHaltsSafely) {
   EXPECT_EQ(loop.planner.mode(), PlannerMode::kIdle);
 }
 
+// The safe stop: LH in mid-swing when the stance stops holding the robot (`fault` makes the
+// robot's base state report it each tick from then on). The swing foot must come straight down
+// onto the ground below it, become stance, and every foot's load go back to full continuously,
+// with the CoM reference at rest: the robot ends on four feet.
+struct SafeStop {
+  HaltReason reason = HaltReason::kNone;
+  std::uint64_t fault_tick = 0;
+  std::uint64_t halt_tick = 0;
+  std::uint64_t landed_tick = 0;
+  Eigen::Vector3d swing_at_halt_W{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d landed_W{Eigen::Vector3d::Zero()};
+  RunChecks after_halt;
+};
+SafeStop safe_stop(Loop& loop, const std::function<void(BaseState&)>& fault) {
+  SafeStop result;
+  const std::size_t lh = static_cast<std::size_t>(index(Leg::LH));
+  const CrawlConfig& c = loop.planner.config();
+  loop.stand_nominal(c.com_height_m);
+  loop.planner.submit(command(OperatorAction::kCrawl, kStep));
+  std::uint64_t lift_off = 0;
+  EXPECT_TRUE(loop.run_until([&] {
+    if (lift_off == 0 && !loop.reference.stance[lh]) lift_off = loop.k;
+    return lift_off > 0 && loop.k - lift_off >= static_cast<std::uint64_t>(0.5 * c.swing_duration_s * c.rate_hz);
+  }, 20000));
+  result.fault_tick = loop.k;
+  bool faulty = true;
+  loop.after_step = [&] {
+    if (loop.planner.mode() == PlannerMode::kHalted && result.halt_tick == 0) {
+      result.halt_tick = loop.reference.tick;
+      result.reason = loop.planner.halt_reason();
+      result.swing_at_halt_W = loop.reference.p_WF[lh];
+      faulty = false;  // what made it halt is over: the robot must now hold
+    }
+    if (result.halt_tick > 0 && result.landed_tick == 0 && loop.reference.stance[lh]) {
+      result.landed_tick = loop.reference.tick;
+      result.landed_W = loop.reference.p_WF[lh];
+    }
+  };
+  const std::size_t halt_index = loop.history.size();
+  for (int n = 0; n < static_cast<int>(3.0 * c.rate_hz); ++n) {
+    if (faulty) fault(loop.robot.base());
+    loop.tick();
+  }
+  std::vector<PlannerReference> halted(loop.history.begin() + static_cast<std::ptrdiff_t>(halt_index),
+                                       loop.history.end());
+  for (auto& r : halted) r.mode = PlannerMode::kCrawl;  // judged like the gait: stance switches, load steps
+  result.after_halt = analyse(halted, 1.0 / c.rate_hz);
+  return result;
+}
+
+void expect_lands_and_holds(const SafeStop& stop, const Loop& loop) {
+  const CrawlConfig& c = loop.planner.config();
+  const std::size_t lh = static_cast<std::size_t>(index(Leg::LH));
+  const PlannerReference& r = loop.reference;
+  EXPECT_EQ(r.mode, PlannerMode::kHalted);
+  EXPECT_EQ(stance_count(r), 4) << "the swing foot did not land";
+  ASSERT_GT(stop.landed_tick, stop.halt_tick);
+  const double search_s = kMinJerkPeakRate * c.search_depth_m / c.search_speed_m_s;
+  EXPECT_LE(static_cast<double>(stop.landed_tick - stop.halt_tick) / c.rate_hz, c.landing_duration_s + search_s);
+  // Straight down on flat ground: where it was, on the ground.
+  EXPECT_NEAR((stop.landed_W - stop.swing_at_halt_W).head<2>().norm(), 0.0, 1e-3);
+  EXPECT_NEAR(stop.landed_W.z(), kFootRadius, 2e-3);
+  EXPECT_LT(stop.swing_at_halt_W.z(), kFootRadius + c.step_height_m + 1e-6);
+  EXPECT_GT(stop.swing_at_halt_W.z(), kFootRadius + 0.5 * c.step_height_m) << "the fault came in mid-swing";
+  // Loads: continuous, every foot full at the end; the CoM reference at rest all along.
+  EXPECT_LE(stop.after_halt.max_load_fraction_at_switch, kMinLoadFraction + 1.875 / (c.rate_hz * c.load_duration_s));
+  EXPECT_LE(stop.after_halt.max_load_fraction_step, 1.875 / (c.rate_hz * c.load_duration_s) + 1e-9);
+  for (std::size_t i = 0; i < kNumLegs; ++i) EXPECT_DOUBLE_EQ(r.load_fraction[i], 1.0) << "leg " << i;
+  EXPECT_EQ(r.v_WC.norm(), 0.0);
+  EXPECT_EQ(r.v_WF[lh].norm(), 0.0);
+  EXPECT_TRUE(loop.ik_ok);
+}
+
+TEST_F(CrawlPlannerTest, SlidingStanceFootInASwingLandsItAndHoldsOnFourFeet) {
+  const sim::Terrain ground = flat_ground();
+  Loop loop(model_, spec_, ground, config(), &ground);
+  const SafeStop stop = safe_stop(loop, [](BaseState& base) { base.status = EstimatorStatus::kDegraded; });
+  EXPECT_EQ(stop.reason, HaltReason::kStanceFootSliding);
+  // After max_slip_duration_s of uninterrupted reports, not before.
+  const double after_s = static_cast<double>(stop.halt_tick - stop.fault_tick) / loop.planner.config().rate_hz;
+  EXPECT_NEAR(after_s, loop.planner.config().max_slip_duration_s, 1.5 / loop.planner.config().rate_hz);
+  expect_lands_and_holds(stop, loop);
+}
+
+TEST_F(CrawlPlannerTest, TrunkOrientationOffItsReferenceInASwingLandsItAndHoldsOnFourFeet) {
+  const sim::Terrain ground = flat_ground();
+  Loop loop(model_, spec_, ground, config(), &ground);
+  const double roll = loop.planner.config().max_orientation_error_rad * 1.2;
+  const SafeStop stop = safe_stop(loop, [&](BaseState& base) {
+    base.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())) * base.q_WB;
+  });
+  EXPECT_EQ(stop.reason, HaltReason::kTrunkNotHeld);
+  EXPECT_EQ(stop.halt_tick, stop.fault_tick) << "the first tick off by more than the limit halts";
+  expect_lands_and_holds(stop, loop);
+}
+
+TEST_F(CrawlPlannerTest, ShortSlipReportsDoNotStopTheCrawl) {
+  const sim::Terrain ground = flat_ground();
+  Loop loop(model_, spec_, ground, config(), &ground);
+  // Reports just shorter than the limit, one each 0.5 s: a touch-down's settling does that.
+  const auto short_ticks = static_cast<std::uint64_t>(0.9 * loop.planner.config().max_slip_duration_s * 500.0);
+  std::uint64_t n = 0;
+  loop.after_step = [&] {
+    loop.robot.base().status = ++n % 250 < short_ticks ? EstimatorStatus::kDegraded : EstimatorStatus::kOk;
+  };
+  const RunChecks c = crawl(loop, 4, kStep);
+  EXPECT_NE(loop.planner.mode(), PlannerMode::kHalted) << to_string(loop.planner.halt_reason());
+  EXPECT_EQ(c.min_stance, 3);
+}
+
 TEST_F(CrawlPlannerTest, JointTorqueContactEstimateDetectsTouchDownAndMatchesTheControllerForces) {
   CrawlConfig c = config();
   c.contact_source = ContactSource::kJointTorque;

@@ -41,15 +41,38 @@ TEST(TickSynchronizer, LaggedInputIsWaitedForOnceSeen) {
   EXPECT_EQ(sync.get<2>(), 'b');
 }
 
-TEST(TickSynchronizer, TimesOutFromTheFirstPollOfATick) {
+TEST(TickSynchronizer, TimesOutFromTheFirstPollAfterTheLastAnswer) {
   Sync sync({0, 0, 1}, 10ms);
   const auto t0 = Clock::time_point{} + 1s;
   sync.offer<0>(7, 70);
   EXPECT_EQ(sync.poll(7, t0), SyncStatus::kWaiting);
-  EXPECT_EQ(sync.poll(7, t0 + 9ms), SyncStatus::kWaiting);
-  EXPECT_EQ(sync.poll(7, t0 + 10ms), SyncStatus::kTimedOut);
-  // A new tick restarts the clock.
-  EXPECT_EQ(sync.poll(8, t0 + 11ms), SyncStatus::kWaiting);
+  // A real-time clock moves on while the estimate is missing: the wait keeps running.
+  sync.offer<0>(8, 80);
+  EXPECT_EQ(sync.poll(8, t0 + 9ms), SyncStatus::kWaiting);
+  EXPECT_EQ(sync.poll(8, t0 + 10ms), SyncStatus::kTimedOut);
+  // Answering restarts it.
+  sync.answered(8);
+  sync.offer<0>(9, 90);
+  EXPECT_EQ(sync.poll(9, t0 + 11ms), SyncStatus::kWaiting);
+  EXPECT_EQ(sync.poll(9, t0 + 20ms), SyncStatus::kWaiting);
+  EXPECT_EQ(sync.poll(9, t0 + 21ms), SyncStatus::kTimedOut);
+}
+
+TEST(TickSynchronizer, SlackAcceptsUpstreamDataThatFewTicksOld) {
+  Sync sync({0, 0, 1}, 10ms, 2);
+  const auto t0 = Clock::time_point{};
+  sync.offer<2>(1, 'a');
+  sync.offer<1>(3, 3.0);
+  sync.offer<0>(5, 50);
+  // Estimate of tick 3 and schedule of tick 1: within 2 ticks of what tick 5 needs (5 and 4)...
+  EXPECT_EQ(sync.poll(5, t0), SyncStatus::kWaiting);
+  EXPECT_EQ(sync.first_missing(5), 2U);  // ...the schedule is not: 1 + 1 + 2 < 5
+  sync.offer<2>(2, 'b');
+  EXPECT_EQ(sync.poll(5, t0), SyncStatus::kReady);
+  EXPECT_EQ(sync.get<1>(), 3.0);
+  // The clock slot itself has no slack: tick 6 is pending only once it arrived.
+  sync.answered(5);
+  EXPECT_FALSE(sync.pending().has_value());
 }
 
 TEST(TickSynchronizer, IgnoresOlderSamplesArrivingLate) {

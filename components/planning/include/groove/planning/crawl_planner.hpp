@@ -42,8 +42,15 @@
 // accepted too. A crawl command while crawling updates the speeds from the next cycle on; in
 // kStopping it restarts the crawl once the robot stands. stop in kIdle forgets the goal.
 // The scenario distance (stop_after_distance_m) stops the crawl once, like a stop command.
-// Faults (HaltReason): the base state stops being usable, no touch-down within the search, or a
-// support triangle too small for the stability margin.
+// Faults (HaltReason): the base state stops being usable, no touch-down within the search, a
+// support triangle too small for the stability margin, or, while crawling, the stance no longer
+// holds the robot: the base orientation is more than max_orientation_error_rad off its reference
+// (the stance feet cannot produce the moment: walls steeper or friction lower than the gait needs
+// on three feet), or the estimator has reported a sliding stance foot for max_slip_duration_s
+// without a break. On those two a foot in the air does not stay there (three feet are what
+// failed): it lands at once, straight down onto the terrain below it (landing_duration_s, then the
+// usual search), and the robot holds on four feet. On every halt a foot that was being unloaded
+// or loaded gets its full load back along the load ramp, never in one step.
 //
 // Crawl (one step per leg, order LH, LF, RH, RF; one cycle = four steps):
 //   1. shift: all four feet stance; the CoM moves (minimum-jerk, shift_duration_s) to the point of
@@ -140,6 +147,10 @@ struct CrawlConfig {
   // Force handover
   double unload_duration_s = 0.25;             // before a lift-off, within the shift [0, shift_duration_s]
   double load_duration_s = 0.25;               // after a touch-down (≥ 0)
+  // Safe stop while crawling (see Faults above)
+  double max_orientation_error_rad = 0.035;    // (> 0)
+  double max_slip_duration_s = 0.15;           // (> 0)
+  double landing_duration_s = 0.25;            // the swing foot's way down on such a halt (> 0)
   // Terrain
   double mu = 0.5;                         // the controller's friction coefficient, (0, 2]
   int plane_window = 10;                   // footholds per side in the plane estimate, [3, 16]
@@ -165,6 +176,8 @@ enum class HaltReason : std::uint8_t {
   kStateLost = 1,          // base state no longer usable while the robot was controlled
   kTouchDownNotFound = 2,  // no contact within search_depth_m past the target
   kSupportTooSmall = 3,    // the next support triangle's inradius is below the margin
+  kTrunkNotHeld = 4,       // base orientation error above max_orientation_error_rad while crawling
+  kStanceFootSliding = 5,  // the estimator reported a sliding stance foot for max_slip_duration_s
 };
 
 const char* to_string(CommandStatus status);
@@ -236,6 +249,12 @@ class CrawlPlanner {
   void advance_gait(double t, const BaseState& base);
   void touch_down(double t, const Eigen::Vector3d& p_WF);
   void halt(HaltReason reason, double t);
+  // While crawling: halts when the stance no longer holds the robot (see Faults above).
+  void watch_stance(double t, const BaseState& base);
+  // Halted with the swing foot landing: contact makes it stance, the end of the search holds it.
+  void advance_landing(double t, const BaseState& base);
+  // The search part of a swing plan [s].
+  double search_duration_s() const;
   bool contact(Leg leg, const BaseState& base) const;
   // Plans the swing of `leg` to its target for the gait frame's next pose (pulled back if the
   // leg cannot follow it from base pose p_WB, q_WB); sets swing_ and swing_target_n_W_.
@@ -286,6 +305,10 @@ class CrawlPlanner {
   SwingTrajectory swing_;
   Eigen::Vector3d swing_target_n_W_{Eigen::Vector3d::UnitZ()};
   bool swing_held_ = false;         // halted mid-swing: the swing foot holds held_swing_p_W_
+  bool landing_ = false;            // halted mid-swing: the swing foot is on its way down
+  double halt_t_ = 0.0;             // [s]
+  std::array<double, kNumLegs> halt_load_fraction_{};  // each foot's load_fraction at the halt
+  std::optional<double> sliding_since_s_;  // start of the estimator's current slip report
   Eigen::Vector3d held_swing_p_W_{Eigen::Vector3d::Zero()};
   bool crawl_started_ = false;
   double distance_m_ = 0.0;

@@ -9,6 +9,11 @@
 // lagged slot that has never received anything is waived, so start-up does not deadlock; once it
 // has data it is waited for like the others.
 //
+// Slack: in real time the components upstream answer the newest tick they have, one or more
+// periods behind the bridge, and a slot that insisted on tick k itself would chase the clock and
+// rarely be satisfied. With a slack of s ticks a slot is satisfied by a sample of tick >= k - lag
+// - s: the component answers tick k with the newest upstream data. Lockstep runs use slack 0.
+//
 // Slot 0 is the clock input (hal/state): the ticks it delivers are the ticks the component answers.
 // The synchronizer keeps the newest one not answered yet (pending()); the shell answers it (or
 // skips it after the timeout) and calls answered(); every shell runs the same loop:
@@ -34,7 +39,7 @@ namespace groove::runtime {
 enum class SyncStatus {
   kReady,     // every input for tick k is there
   kWaiting,   // some input missing, timeout not reached
-  kTimedOut,  // some input still missing after the timeout since the first poll for tick k
+  kTimedOut,  // some input still missing after the timeout since the first poll after the last answer
 };
 
 template <class... Inputs>
@@ -43,8 +48,9 @@ class TickSynchronizer {
   static constexpr std::size_t kCount = sizeof...(Inputs);
   using Clock = std::chrono::steady_clock;
 
-  TickSynchronizer(std::array<std::uint64_t, kCount> lags, std::chrono::nanoseconds timeout)
-      : lags_(lags), timeout_(timeout) {}
+  TickSynchronizer(std::array<std::uint64_t, kCount> lags, std::chrono::nanoseconds timeout,
+                   std::uint64_t slack_ticks = 0)
+      : lags_(lags), timeout_(timeout), slack_ticks_(slack_ticks) {}
 
   // Stores `sample` of `tick` in slot I unless it is older than what the slot holds (then false:
   // a late duplicate, a reordered or a stale-tick sample). Slot 0 also advances the clock.
@@ -73,6 +79,7 @@ class TickSynchronizer {
   void answered(std::uint64_t tick) {
     next_tick_ = tick + 1;
     answered_tick_ = tick;
+    waiting_ = false;
   }
 
   // Forgets every sample and the clock: the next clock sample starts a new time base (the shell
@@ -81,15 +88,18 @@ class TickSynchronizer {
     samples_ = {};
     ticks_ = {};
     has_ = {};
-    waiting_for_.reset();
+    waiting_ = false;
     next_tick_.reset();
     answered_tick_.reset();
     newest_clock_tick_ = 0;
   }
 
+  // The timeout runs from the first poll after the last answer, not per tick: a real-time clock
+  // delivers a newer tick every period, and restarting the wait for each would never time out (a
+  // dead planner would stall the estimator for good).
   SyncStatus poll(std::uint64_t k, Clock::time_point now) {
-    if (!waiting_for_ || *waiting_for_ != k) {
-      waiting_for_ = k;
+    if (!waiting_) {
+      waiting_ = true;
       wait_started_ = now;
     }
     for (std::size_t i = 0; i < kCount; ++i) {
@@ -118,16 +128,17 @@ class TickSynchronizer {
   // tick k-1 its publisher (answering the clock too) has nothing of tick k-1 to send.
   bool satisfied(std::size_t i, std::uint64_t k) const {
     if (!has_[i]) return lags_[i] > 0;
-    if (ticks_[i] + lags_[i] >= k) return true;
+    if (ticks_[i] + lags_[i] + (i > 0 ? slack_ticks_ : 0) >= k) return true;
     return lags_[i] > 0 && answered_tick_ && ticks_[i] >= *answered_tick_;
   }
 
   std::array<std::uint64_t, kCount> lags_;
   std::chrono::nanoseconds timeout_;
+  std::uint64_t slack_ticks_;
   std::tuple<Inputs...> samples_{};
   std::array<std::uint64_t, kCount> ticks_{};
   std::array<bool, kCount> has_{};
-  std::optional<std::uint64_t> waiting_for_;
+  bool waiting_ = false;
   Clock::time_point wait_started_{};
   std::optional<std::uint64_t> next_tick_;      // oldest clock tick not answered yet
   std::optional<std::uint64_t> answered_tick_;  // newest clock tick answered or skipped
