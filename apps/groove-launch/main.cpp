@@ -148,8 +148,11 @@ int launch_main(const runtime::CommandLine& command_line) {
   for (const auto& spec : description.processes) {
     if (host && spec.host != *host) continue;
     const std::string executable = launch::find_executable(spec.executable, run.self);
-    supervisor.start(spec.name, executable, arguments_of(run, spec), environment_of(run, spec));
-    GROOVE_LOG_INFO("started '%s' (pid %d): %s", spec.name.c_str(), supervisor.pid(spec.name), executable.c_str());
+    supervisor.start(spec.name, executable, arguments_of(run, spec), environment_of(run, spec), spec.realtime_priority);
+    GROOVE_LOG_INFO("started '%s' (pid %d): %s%s", spec.name.c_str(), supervisor.pid(spec.name), executable.c_str(),
+                    spec.realtime_priority > 0
+                        ? (", SCHED_FIFO priority " + std::to_string(spec.realtime_priority)).c_str()
+                        : "");
     if (spec.ready == launch::ReadyCondition::kStarted) continue;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.ready_timeout_s);
     bool timed_out = false;

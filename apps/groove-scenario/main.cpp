@@ -244,9 +244,13 @@ int scenario_main(const runtime::CommandLine& command_line) {
   activation.reason("scenario start");
   std::optional<Clock::time_point> last_activation;
   bool bridge_was_active = false;
+  // A bridge that has published no hal/state 0.5 s after discovery is holding tick 0 for the
+  // activation (a ticking one publishes within a period of matching).
   constexpr std::uint64_t kAnsweringLagTicks = 10;
+  const auto bridge_matched = Clock::now();
   const auto controller_answering = [&] {
-    return !newest[4] || (newest[3] && *newest[3] + kAnsweringLagTicks >= *newest[4]);
+    if (!newest[4]) return Clock::now() - bridge_matched >= 500ms;
+    return newest[3] && *newest[3] + kAnsweringLagTicks >= *newest[4];
   };
   const auto activate_until_active = [&] {
     if (!config.activate || bridge_was_active || (last_activation && Clock::now() - *last_activation < 500ms)) return;

@@ -7,8 +7,12 @@
 #                 latency_hal_state_to_wbc_command_us: median, p99, p999, max
 #   bridge.log    "N overruns": ticks whose own work did not fit in the 1 ms period
 # Everything else is judged as in the lockstep run, but a real-time run is not reproducible tick
-# for tick. Give the processes a real-time scheduling class on a real robot (docs/deployment.md);
-# on a shared 2-core machine misses are expected.
+# for tick. The processes run with the default scheduler here: the chain needs about 1.5 cores at
+# 1 kHz (bridge 0.56, wbc 0.48, estimator 0.22, planner 0.20 of a core, measured on the 2-core
+# CI machine), and at SCHED_FIFO a chain that cannot keep up starves everything else on such a
+# machine. On a robot computer with cores to spare give the four chain processes
+# `realtime_priority: 80` (docs/deployment.md). On a shared 2-core machine misses are expected, and
+# a stall of 50 ms trips the watchdog.
 #
 #   groove-launch deploy/launch/vgroove-realtime.yaml [--set key=value ...] [--out DIR]
 launch:
@@ -23,8 +27,10 @@ processes:
   - name: estimator
     executable: groove-estimator
     # in real time every process answers the newest tick with the newest upstream data, up to 5
-    # ticks old (input_slack_ticks), instead of waiting for tick k itself and chasing the clock
-    arguments: [--set, estimator.input_slack_ticks=5]
+    # ticks old (input_slack_ticks), instead of waiting for tick k itself and chasing the clock.
+    # The planner's schedule flows backwards: after a hiccup of a few ticks the planner may wait
+    # for this estimator while it waits for the planner's schedule, so it waits 2 ms at most
+    arguments: [--set, estimator.input_slack_ticks=5, --set, estimator.input_timeout_s=0.002]
     config: ../config/estimator.yaml
   - name: planner
     executable: groove-planner

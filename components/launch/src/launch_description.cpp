@@ -1,6 +1,7 @@
 #include "groove/launch/launch_description.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -88,7 +89,7 @@ bool valid_name(const std::string& name) {
 ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const std::string& key,
                           const std::string& directory) {
   reader.only_keys(node, key, {"name", "executable", "arguments", "config", "host", "required", "ready",
-                               "ready_timeout_s", "ends_launch", "environment"});
+                               "ready_timeout_s", "ends_launch", "environment", "realtime_priority"});
   ProcessSpec spec;
   if (!node["name"]) reader.fail(key + ".name", "missing (required)");
   spec.name = reader.string(node["name"], key + ".name");
@@ -118,6 +119,15 @@ ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const st
   }
   if (node["ready_timeout_s"]) spec.ready_timeout_s = reader.positive(node["ready_timeout_s"], at + ".ready_timeout_s");
   if (node["ends_launch"]) spec.ends_launch = reader.boolean(node["ends_launch"], at + ".ends_launch");
+  if (node["realtime_priority"]) {
+    const std::string value = reader.string(node["realtime_priority"], at + ".realtime_priority");
+    char* end = nullptr;
+    const long priority = std::strtol(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || priority < 1 || priority > 99) {
+      reader.fail(at + ".realtime_priority", "value '" + value + "' is not an integer in [1, 99]");
+    }
+    spec.realtime_priority = static_cast<int>(priority);
+  }
   if (node["environment"]) {
     const YAML::Node environment = node["environment"];
     if (!environment.IsMap()) reader.fail(at + ".environment", "value '" + Reader::text(environment) + "' is not a map");

@@ -9,6 +9,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,7 +32,7 @@ Supervisor::Supervisor(std::string log_dir) : log_dir_(std::move(log_dir)) {
 Supervisor::~Supervisor() { stop_all(std::chrono::milliseconds(2000)); }
 
 void Supervisor::start(const std::string& name, const std::string& executable, const std::vector<std::string>& arguments,
-                       const std::map<std::string, std::string>& extra) {
+                       const std::map<std::string, std::string>& extra, int realtime_priority) {
   // Everything the child needs is built before fork(): only async-signal-safe calls after it.
   std::vector<std::string> environment_strings;
   for (char** entry = environ; *entry != nullptr; ++entry) {
@@ -60,6 +61,15 @@ void Supervisor::start(const std::string& name, const std::string& executable, c
     if (getppid() != parent) _exit(127);  // the supervisor died before prctl took effect
     dup2(pipe_fds[1], STDOUT_FILENO);
     dup2(pipe_fds[1], STDERR_FILENO);
+    if (realtime_priority > 0) {
+      sched_param param{};
+      param.sched_priority = realtime_priority;
+      if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+        const char refused[] = "groove-launch: SCHED_FIFO refused (needs root, CAP_SYS_NICE or RLIMIT_RTPRIO): "
+                               "running with the default scheduler\n";
+        (void)!write(STDERR_FILENO, refused, sizeof refused - 1);
+      }
+    }
     execve(executable.c_str(), argv.data(), envp.data());
     const char message[] = "groove-launch: exec failed\n";
     (void)!write(STDERR_FILENO, message, sizeof message - 1);

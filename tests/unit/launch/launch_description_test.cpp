@@ -63,6 +63,18 @@ TEST(LaunchDescription, ErrorsNameKeyAndValue) {
   EXPECT_THAT(error_of("launch: [\n"), HasSubstr("YAML syntax error"));
   EXPECT_EQ(error_of("launch: {name: n, stop_grace_s: -1}\nprocesses: [{name: a, executable: x}]\n"),
             "t.yaml: key 'launch.stop_grace_s': value '-1' is not a positive number of seconds");
+  EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, realtime_priority: 100}]\n"),
+            "t.yaml: key 'processes[0](a).realtime_priority': value '100' is not an integer in [1, 99]");
+  EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, realtime_priority: 1.5}]\n"),
+            "t.yaml: key 'processes[0](a).realtime_priority': value '1.5' is not an integer in [1, 99]");
+}
+
+TEST(LaunchDescription, RealtimePriorityDefaultsToTheDefaultScheduler) {
+  const auto d = parse_launch_text(
+      "launch: {name: n}\nprocesses: [{name: a, executable: x, realtime_priority: 80}, {name: b, executable: y}]\n",
+      "t.yaml", "/tmp");
+  EXPECT_EQ(d.processes[0].realtime_priority, 80);
+  EXPECT_EQ(d.processes[1].realtime_priority, 0);
 }
 
 TEST(LaunchDescription, SubstitutesKnownVariablesOnly) {

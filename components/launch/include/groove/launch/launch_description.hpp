@@ -52,6 +52,10 @@ struct ProcessSpec {
   double ready_timeout_s = 30.0;
   bool ends_launch = false;
   std::map<std::string, std::string> environment;
+  // SCHED_FIFO priority (1-99) for the process and every thread it starts; 0: the default
+  // scheduler. Keeps the per-tick chain on time on a loaded computer; needs root or
+  // CAP_SYS_NICE / RLIMIT_RTPRIO (the process runs with the default scheduler otherwise).
+  int realtime_priority = 0;
 };
 
 struct LaunchDescription {

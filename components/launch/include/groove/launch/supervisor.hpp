@@ -31,9 +31,11 @@ class Supervisor {
   Supervisor& operator=(const Supervisor&) = delete;
 
   // Starts `executable` (a path) with `arguments`; the environment is the supervisor's plus `extra`.
+  // `realtime_priority` > 0: SCHED_FIFO at that priority from before the exec (so every thread
+  // inherits it); when that is not permitted the child says so in its output and runs anyway.
   // Throws std::runtime_error when it cannot be started.
   void start(const std::string& name, const std::string& executable, const std::vector<std::string>& arguments,
-             const std::map<std::string, std::string>& extra);
+             const std::map<std::string, std::string>& extra, int realtime_priority = 0);
 
   // Forwards output for up to `timeout` and returns the processes that ended meanwhile.
   std::vector<ProcessExit> poll(std::chrono::milliseconds timeout);
