@@ -2,10 +2,11 @@
 """Asserts a scenario run's outcome from the files groove-launch left in its output folder.
 
 usage: check_summary.py RUN_DIR [--min KEY=VALUE ...] [--max KEY=VALUE ...] [--equal KEY=VALUE ...]
-                        [--files NAME ...]
+                        [--log FILE=TEXT ...] [--files NAME ...]
 
 KEY is a top-level figure of RUN_DIR/summary.json (groove-report; the definitions are in
-components/evaluation/include/groove/evaluation/run_evaluator.hpp). Every figure is printed with its
+components/evaluation/include/groove/evaluation/run_evaluator.hpp). --log FILE=TEXT: RUN_DIR/FILE
+(a process's log) contains TEXT. Every figure is printed with its
 bound; the exit status is 1 if any bound is violated or a file is missing, 2 on bad usage.
 """
 import argparse
@@ -27,6 +28,7 @@ def main():
     parser.add_argument("--min", type=bound, action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--max", type=bound, action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("--equal", type=bound, action="append", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--log", type=bound, action="append", default=[], metavar="FILE=TEXT")
     parser.add_argument("--files", nargs="*", default=[], metavar="NAME")
     args = parser.parse_args()
 
@@ -58,6 +60,14 @@ def main():
                 check(key, actual >= float(value), f">= {value}")
             else:
                 check(key, actual <= float(value), f"<= {value}")
+    for name, text in args.log:
+        try:
+            with open(os.path.join(args.run_dir, name)) as f:
+                found = text in f.read()
+        except OSError:
+            found = False
+        print(f"{'ok  ' if found else 'FAIL'} {name} contains '{text}'")
+        failures += 0 if found else 1
     for name in args.files:
         present = os.path.isfile(os.path.join(args.run_dir, name))
         print(f"{'ok  ' if present else 'FAIL'} file {name}")
