@@ -2,6 +2,7 @@
 #   make test   install what is missing, build, run the whole test suite through CTest
 #   make demo   install, build, run the main scenario with every component as its own process
 # Other targets: build, bench, clean. BUILD_DIR and JOBS can be overridden.
+#   make soak   SOAK_MINUTES (30) minutes of the real-time V-groove walk forward and back: misses, latency, RSS (deploy/soak.sh; not in CI)
 # Fuzzing and sanitizers (tests/fuzz/README.md), each in its own build folder:
 #   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each (not in `make test`: the
 #                   clang build of the libraries takes ~23 min cold on 2 cores)
@@ -20,7 +21,7 @@ FUZZ_SECONDS ?= 300
 FUZZ_CI_SECONDS ?= 8
 ASAN_BUILD_DIR ?= build-asan
 
-.PHONY: all deps configure build test demo bench clean fuzz-configure fuzz-build fuzz fuzz-ci test-asan
+.PHONY: all deps configure build test demo bench clean fuzz-configure fuzz-build fuzz fuzz-ci test-asan soak
 
 all: build
 
@@ -40,6 +41,9 @@ test: build
 
 demo: build
 	@deploy/demo.sh $(BUILD_DIR) $(ARGS)
+
+soak: build
+	@deploy/soak.sh $(BUILD_DIR)
 
 bench: build
 	@cmake --build $(BUILD_DIR) --target bench

@@ -1,20 +1,14 @@
 // Fuzzes what a groove reader does with a sample from the wire: the type support the runtime
-// registers for each topic (runtime::PubSubTypeOf, the fastddsgen-generated PubSubTypes)
-// deserializes the payload, then runtime::from_msg validates it into the component's plain type
-// and must return a status, never crash. Input: the first byte picks the message type, the rest
+// registers for each topic (runtime::PubSubTypeOf, the runtime's CheckedPubSubType around the
+// generated PubSubTypes) deserializes the payload, then runtime::from_msg validates it into the
+// component's plain type and must return a status, never crash. Input: the first byte picks the message type, the rest
 // is the serialized payload (encapsulation header first), as Fast DDS hands it to the type.
-//
-// The generated deserialize() turns only fastcdr's NotEnoughMemoryException into `false`; a
-// payload with an unknown encapsulation or a boolean byte other than 0/1 makes fastcdr throw
-// BadParamException out of it (and so out of DataReader::take_next_sample). The harness accepts
-// fastcdr exceptions as a rejection of the sample so that it can go on to what follows; see
-// tests/fuzz/README.md for what this means for the shells and the fix proposed in the runtime.
+// A fastcdr exception escaping the checked type support is a finding (tests/fuzz/README.md).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
-#include <fastcdr/exceptions/Exception.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "groove/runtime/conversions.hpp"
@@ -40,11 +34,9 @@ bool deserialize(const std::uint8_t* data, std::size_t size, Message& message) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
-  try {
-    return type_support.deserialize(&payload, &message);
-  } catch (const eprosima::fastcdr::exception::Exception&) {
-    return false;
-  }
+  // PubSubTypeOf is the checked type support (topics.hpp): a fastcdr exception escaping it is a
+  // finding, not a rejection.
+  return type_support.deserialize(&payload, &message);
 }
 
 template <class Message, class Plain>

@@ -5,6 +5,11 @@
 //
 // With GROOVE_FAULTS naming the topic (fault_injection.hpp), publish() or take() passes the samples
 // through a FaultInjector; its counts are logged when the endpoint is destroyed.
+//
+// A sample whose CDR payload does not deserialize (truncated, an unknown encapsulation, a boolean
+// byte other than 0/1: CheckedPubSubType in topics.hpp) never leaves take(): Fast DDS drops it,
+// the Subscriber counts it (malformed_samples()) and logs the first one and every 1000th, and the
+// total when it is destroyed. Whatever a publisher on the domain sends, take() does not throw.
 
 #include <chrono>
 #include <cstdint>
@@ -56,6 +61,9 @@ std::unique_ptr<FaultInjector<Message>> make_injector(std::string_view topic, Fa
                   direction == FaultDirection::kIn ? "in" : "out", spec->describe().c_str());
   return std::make_unique<FaultInjector<Message>>(*spec);
 }
+
+// Logs the first of a kind and then every 1000th, as RejectCounter does.
+inline bool log_now(std::uint64_t count) { return count == 1 || count % 1000 == 0; }
 
 template <class Message>
 void log_fault_counts(std::string_view topic, const FaultInjector<Message>* injector) {
@@ -161,12 +169,24 @@ class Subscriber {
       throw std::runtime_error("cannot create a reader for '" + std::string(spec.name) +
                                "' (with security on: is this process allowed to subscribe to it?)");
     }
+    // The participant keeps the type support registered first under the type's name: it must be
+    // the checked one, or a malformed sample would throw out of take().
+    using Checked = typename PubSubTypeOf<Message>::type;
+    if (dynamic_cast<const Checked*>(participant.dds().find_type(topic.get_type_name()).get()) == nullptr) {
+      throw std::runtime_error("'" + std::string(spec.name) + "': type " + topic.get_type_name() +
+                               " is registered in this participant without runtime::PubSubTypeOf's type support");
+    }
     topic_name_ = spec.name;
     injector_ = detail::make_injector<Message>(spec.name, FaultDirection::kIn);
     if (injector_) in_ = std::make_unique<Message>();
+    newest_ = std::make_unique<Message>();
   }
   ~Subscriber() {
     detail::log_fault_counts(topic_name_, injector_.get());
+    if (malformed_ > 0) {
+      GROOVE_LOG_WARN("%s: %llu malformed samples rejected", std::string(topic_name_).c_str(),
+                      static_cast<unsigned long long>(malformed_));
+    }
     if (subscriber_ != nullptr) {
       subscriber_->delete_contained_entities();
       participant_.dds().delete_subscriber(subscriber_);
@@ -175,8 +195,9 @@ class Subscriber {
   Subscriber(const Subscriber&) = delete;
   Subscriber& operator=(const Subscriber&) = delete;
 
-  // Takes the oldest unread sample into `out`; false when there is none. With fault injection:
-  // the oldest sample the injector hands on, fed with what DDS has delivered.
+  // Takes the oldest unread sample into `out`; false when there is none (`out` may then have
+  // been overwritten by a malformed sample that was dropped). With fault injection: the oldest
+  // sample the injector hands on, fed with what DDS has delivered.
   bool take(Message& out) {
     if (!injector_) return take_from_dds(out);
     while (!injector_->pop(out)) {
@@ -193,9 +214,15 @@ class Subscriber {
   // Takes every unread sample and keeps the newest in `out`; false when there was none.
   bool take_latest(Message& out) {
     bool any = false;
-    while (take(out)) any = true;
+    while (take(*newest_)) {
+      out = *newest_;
+      any = true;
+    }
     return any;
   }
+
+  // Samples whose payload did not deserialize, dropped by this reader's take() since it was created.
+  std::uint64_t malformed_samples() const { return malformed_; }
 
   // Blocks until an unread sample is there or `timeout` passes.
   bool wait(std::chrono::nanoseconds timeout) {
@@ -223,14 +250,28 @@ class Subscriber {
   Participant& participant_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   bool take_from_dds(Message& out) {
+    using Checked = typename PubSubTypeOf<Message>::type;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+    for (;;) {
+      const std::uint64_t rejected_before = Checked::rejected_on_this_thread();
+      const bool taken = reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK;
+      count_malformed(Checked::rejected_on_this_thread() - rejected_before);
+      if (!taken) return false;
       if (!info.valid_data) continue;
       const std::uint64_t tick = out.header().tick();
       if (!newest_received_tick_ || tick > *newest_received_tick_) newest_received_tick_ = tick;
       return true;
     }
-    return false;
+  }
+
+  void count_malformed(std::uint64_t rejected) {
+    for (; rejected > 0; --rejected) {
+      if (detail::log_now(++malformed_)) {
+        GROOVE_LOG_WARN("%.*s: malformed sample rejected: its CDR payload does not deserialize (%llu rejected so far)",
+                        static_cast<int>(topic_name_.size()), topic_name_.data(),
+                        static_cast<unsigned long long>(malformed_));
+      }
+    }
   }
 
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
@@ -238,6 +279,8 @@ class Subscriber {
   std::optional<std::uint64_t> newest_received_tick_;
   std::unique_ptr<FaultInjector<Message>> injector_;
   std::unique_ptr<Message> in_;  // a sample DDS delivered, before the injector
+  std::unique_ptr<Message> newest_;  // take_latest()'s candidate: `out` keeps the newest valid one
+  std::uint64_t malformed_ = 0;
 };
 
 }  // namespace groove::runtime
