@@ -34,7 +34,7 @@ subscribes[recorder]="*"
 publishes[launch]=""
 subscribes[launch]="system/heartbeat"
 publishes[scenario]="system/mode system/heartbeat"
-subscribes[scenario]="hal/state estimator/state planner/reference wbc/command wbc/grf sim/ground_truth"
+subscribes[scenario]="hal/state hal/status estimator/state planner/reference wbc/command wbc/grf sim/ground_truth"
 publishes[operator]="system/mode operator/command sim/disturbance"
 subscribes[operator]="system/heartbeat hal/status"
 

@@ -20,8 +20,3 @@ groove_hosts_test(hosts3_vgroove_simple_discovery vgroove-3host.yaml locomotion,
 groove_hosts_test(hosts3_vgroove_discovery_server_backup vgroove-3host.yaml locomotion,planning,state server-env 64)
 groove_hosts_test(hosts2_vgroove_secure vgroove-2host.yaml locomotion,planning simple 65
                   ${GROOVE_SOURCE_ROOT}/deploy/security/make-pki.sh)
-# Flaky on a loaded 2-core machine (Step 10, open): under DDS Security some pairs of processes are
-# never matched (Fast DDS 2.9 authentication retries; docs/deployment.md §6): on a fresh clone
-# the desired GRFs fell out of the pyramids while inputs went missing. Reported as "Not Run
-# (Disabled)" until discovery under security is made reliable.
-set_tests_properties(hosts2_vgroove_secure PROPERTIES DISABLED TRUE)

@@ -22,8 +22,10 @@
 #               DDS 2.9 has no ROS_SUPER_CLIENT).
 #   one-host    every process in one namespace, without --host, on the launch's default profile
 #               (groove_localhost): the one-computer reference for the latency
-# MAKE_PKI (optional): DDS Security for every process with fresh artefacts from that script, and
-#   groove_lan_udp instead of groove_lan.
+# MAKE_PKI (optional): DDS Security for every process with fresh artefacts from that script, with
+#   groove_lan_udp instead of groove_lan (no shared memory) and, in one-host mode,
+#   groove_localhost_secure instead of groove_localhost: both discover on one unicast port per
+#   participant (deploy/dds/lan.xml and localhost.xml say why).
 #
 # Processes and namespaces are removed on exit, also on failure or interruption. Without the rights
 # to create namespaces and mounts the test reports itself skipped (exit 77) with the reason.
@@ -151,8 +153,12 @@ done
 if [ -n "$make_pki" ]; then
   "$make_pki" pki "$domain" > make_pki.log 2>&1 || fail "make-pki.sh failed"
   export GROOVE_DDS_SECURITY_DIR=$work/pki GROOVE_DDS_IDENTITY=launch
-  # No shared memory under security (deploy/dds/lan.xml says why).
-  [ "${GROOVE_DDS_PROFILE:-}" = groove_lan ] && export GROOVE_DDS_PROFILE=groove_lan_udp
+  # Under security every participant discovers on one unicast port (deploy/dds/lan.xml and
+  # localhost.xml say why); across computers without shared memory.
+  case "${GROOVE_DDS_PROFILE:-}" in
+    groove_lan) export GROOVE_DDS_PROFILE=groove_lan_udp ;;
+    "") export GROOVE_DDS_PROFILE=groove_localhost_secure ;;
+  esac
   list_env+=(GROOVE_DDS_IDENTITY=recorder)
 fi
 

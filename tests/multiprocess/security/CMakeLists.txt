@@ -25,7 +25,3 @@ add_test(NAME dds_security_intruders_change_nothing
   WORKING_DIRECTORY ${work_dir})
 # RUN_SERIAL: two scenario runs of seven processes each, plus the intruders, on a 2-core machine.
 set_tests_properties(dds_security_intruders_change_nothing PROPERTIES LABELS multiprocess TIMEOUT 600 RUN_SERIAL TRUE)
-# Flaky like hosts2_vgroove_secure (Step 10, open): on a fresh clone the recorder of the clean run
-# never matched the wbc's writer under security (0 wbc/command recorded). Disabled until
-# discovery under security is made reliable.
-set_tests_properties(dds_security_intruders_change_nothing PROPERTIES DISABLED TRUE)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # DDS Security against intruders, with the real bridge: the V-groove scenario (LAUNCH_FILE, every
-# process on this computer with its own identity, the localhost profile) runs twice in lockstep,
-# the second time with three intruders writing wbc/command every 2 ms from before the first
-# process starts until the run is over (intruder_commander.cpp: tick 2^62, zero torque):
+# process on this computer with its own identity, every participant on the groove_localhost_secure
+# profile) runs twice in lockstep, the second time with three intruders writing wbc/command every
+# 2 ms from before the first process starts until the run is over (intruder_commander.cpp: tick
+# 2^62, zero torque):
 #   no_identity    a participant without security
 #   foreign_ca     the wbc's identity and permissions, signed by another CA (same names)
 #   no_permission  the estimator's genuine identity, whose permissions lack wbc/command
@@ -18,6 +19,10 @@ launch=$1 launch_file=$2 intruder=$3 make_pki=$4
 export GROOVE_DOMAIN_ID=$5
 distance=${GROOVE_SECURE_DISTANCE_M:-0.2}
 unset ROS_DISCOVERY_SERVER FASTRTPS_DEFAULT_PROFILES_FILE GROOVE_DDS_PROFILES_FILE GROOVE_DDS_PROFILE GROOVE_DDS_INTERFACE
+# Every participant, the intruders too (so that only security keeps them out), discovers on one
+# unicast port: with groove_localhost, Fast DDS 2.9 sometimes never authenticated a pair of
+# processes under security (deploy/dds/localhost.xml, groove_localhost_secure, says why).
+export GROOVE_DDS_PROFILE=groove_localhost_secure
 rm -rf pki foreign clean intruded ./*.log
 pids=()
 cleanup() { for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done; true; }

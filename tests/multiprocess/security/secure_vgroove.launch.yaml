@@ -1,6 +1,7 @@
 # dds_security_intruders_change_nothing: the processes of deploy/launch/vgroove-2host.yaml on one
 # computer, each with its identity (GROOVE_DDS_IDENTITY; security on when the test sets
-# GROOVE_DDS_SECURITY_DIR), without the sensor noise and without the report: the test compares
+# GROOVE_DDS_SECURITY_DIR; the test's environment also picks the DDS profile,
+# groove_localhost_secure), without the sensor noise and without the report: the test compares
 # scenario.json and the recording's message counts, and a shorter run leaves more of the CI
 # budget. The bridge starts tick 0 once the five hal/state readers are matched and the scenario
 # has activated it, and every per-tick wait is 10 s instead of 0.5 s, so that a process stalled
