@@ -46,7 +46,8 @@ if(GROOVE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(GROOVE_FUZZ)
+# The fuzzers: libFuzzer targets with GROOVE_FUZZ, else replays of their inputs (tests/fuzz).
+if(GROOVE_FUZZ OR GROOVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()

@@ -5,7 +5,8 @@
 #   make soak   SOAK_MINUTES (30) minutes of the real-time V-groove walk forward and back: misses, latency, RSS (deploy/soak.sh; not in CI)
 # Fuzzing and sanitizers (tests/fuzz/README.md), each in its own build folder:
 #   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each (not in `make test`: the
-#                   clang build of the libraries takes ~23 min cold on 2 cores)
+#                   clang build of the libraries takes ~23 min cold on 2 cores; `make test` replays
+#                   every fuzzer's committed regression inputs and seeds, tests/fuzz/README.md)
 #   make fuzz       the same for FUZZ_SECONDS each (default 300)
 #   make test-asan  the whole test suite built with ASan + UBSan (gcc), in ASAN_BUILD_DIR
 

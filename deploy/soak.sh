@@ -19,9 +19,8 @@
 # and forward again at SOAK_NEAR_M (0.4) m. The groove (terrain_vgroove50.yaml) reaches from
 # 0.6 m behind the start to 3.2 m ahead, the feet 0.37 m ahead and behind the CoM: the reaction
 # delay (up to a progress period and the rest of the cycle already planned) took the robot 0.16 m
-# past SOAK_NEAR_M in a lockstep trial. Walking backwards needs groove-mode to accept a negative
-# --speed and the planner to step in the mirrored leg order on a backward cycle; without them
-# soak.sh stops at the first turn (groove-mode refuses) or the planner halts a few steps later.
+# past SOAK_NEAR_M in a lockstep trial. Backwards the planner steps in the mirrored leg order
+# (components/planning/README.md, "Crawl").
 #
 # usage: deploy/soak.sh [BUILD_DIR]   env: SOAK_MINUTES SOAK_DOMAIN (43) SOAK_FAR_M SOAK_NEAR_M SOAK_RSS_PERIOD_S
 # Exit 0 when the run lasted its time (the judge's time limit) with no watchdog trip; 1 otherwise.
@@ -78,7 +77,6 @@ turn() {  # turn DIRECTION ARGS...: groove-mode crawl ARGS until the planner log
   for _ in 1 2 3; do
     if ! "$bin/groove-mode" crawl "$@" --wait-s 10 >> "$out/mode.log" 2>&1; then
       echo "soak: groove-mode crawl $* failed: $(tail -1 "$out/mode.log")"
-      [ "$to" = backward ] && echo "soak: groove-mode must accept a negative --speed (crawl backwards) for the soak"
       break
     fi
     for _ in $(seq 20); do

@@ -79,9 +79,10 @@ int bridge_main(const runtime::CommandLine& command_line) {
     end = std::min(loaded.description.find('\n', begin), loaded.description.size());
     GROOVE_LOG_INFO("  %s", loaded.description.substr(begin, end - begin).c_str());
   }
-  GROOVE_LOG_INFO("driver sim, clock %s, %.1f Hz, start %s, watchdog %u ticks, terrain of %d surfaces",
+  GROOVE_LOG_INFO("driver sim, clock %s, %.1f Hz, start %s, watchdog %u ticks, lowering %u ticks, activation blend "
+                  "%u ticks, terrain of %d surfaces",
                   clock_name.c_str(), config.rate_hz, bridge::to_string(config.start), config.safety.watchdog_ticks,
-                  config.sim.terrain.size());
+                  config.safety.lowering_ticks, config.safety.activation_blend_ticks, config.sim.terrain.size());
   const sim::InitialPose& start = config.sim.initial_pose;
   const Eigen::Vector3d rpy_deg = start.rpy_rad * 180.0 / M_PI;
   const JointVector& q0 = start.q_rad;
@@ -308,7 +309,7 @@ int bridge_main(const runtime::CommandLine& command_line) {
                   "%u watchdog trips, %u rejected commands (%u by the conversion), %u overruns, "
                   "%llu lockstep timeouts, %llu driver failures, %llu stale commands ignored; last event: %s",
                   static_cast<unsigned long long>(k), driver.time_s(), wall_s, driver.time_s() / wall_s,
-                  bridge::to_string(last.status.mode), last.status.watchdog_trips,
+                  groove::to_string(last.status.mode), last.status.watchdog_trips,
                   last.status.rejected_commands + reporter.conversion_rejects(), reporter.conversion_rejects(),
                   reporter.overruns(), static_cast<unsigned long long>(lockstep_timeouts),
                   static_cast<unsigned long long>(driver_failures),

@@ -144,8 +144,11 @@ int mode_main(const runtime::CommandLine& command_line) {
   command.step_length_m = number_option(command_line, "step-length", 0.0);
   command.forward_speed_m_s = number_option(command_line, "speed", 0.0);
   command.yaw_rate_rad_s = number_option(command_line, "yaw-rate", 0.0);
-  if (command.action == OperatorAction::kCrawl && command.step_length_m <= 0.0 && command.forward_speed_m_s <= 0.0) {
-    throw runtime::UsageError("crawl needs --step-length M or --speed M/S (> 0)");
+  if (command.step_length_m < 0.0) {
+    throw runtime::UsageError("--step-length must be > 0 (crawl backwards with a negative --speed)");
+  }
+  if (command.action == OperatorAction::kCrawl && command.step_length_m == 0.0 && command.forward_speed_m_s == 0.0) {
+    throw runtime::UsageError("crawl needs --step-length M (> 0) or --speed M/S (not 0; < 0 crawls backwards)");
   }
   msg::OperatorCommand message;
   runtime::to_msg(command, message);
@@ -163,7 +166,7 @@ int main(int argc, char** argv) {
       {{"requester", OptionKind::kValue, "bridge requests: who asks (logged by the bridge; default groove-mode)"},
        {"reason", OptionKind::kValue, "bridge requests: why (logged by the bridge, shown in hal/status)"},
        {"step-length", OptionKind::kValue, "crawl: step length per cycle, m"},
-       {"speed", OptionKind::kValue, "crawl: forward speed, m/s (instead of --step-length)"},
+       {"speed", OptionKind::kValue, "crawl: forward speed, m/s, < 0 backwards (instead of --step-length)"},
        {"yaw-rate", OptionKind::kValue, "crawl: yaw rate, rad/s (0)"},
        {"wait-s", OptionKind::kValue, "longest wait for the receiver and for its acknowledgment (5)"}},
       mode_main);

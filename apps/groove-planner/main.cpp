@@ -4,9 +4,11 @@
 // simulation only) and the latest operator/command (latched; each new sample is submitted once).
 // While idle it still publishes every tick (mode kIdle), so a lockstep chain never waits on it.
 // When hal/status shows the bridge leaving active (watchdog trip, damping or e-stop request,
-// fault) the planner goes back to idle: its reference is then the measured robot, and a later
-// stand rises from wherever the damped robot came to rest instead of resuming a plan the robot
-// did not follow (README "Faults").
+// fault) the planner goes back to idle, keeping its terrain planes: its reference is then the
+// measured robot, and a later stand rises from wherever the damped robot came to rest instead of
+// resuming a plan the robot did not follow (README "Faults"). While hal/status shows the bridge not active, a stand or crawl
+// command is held and submitted once it shows it active: the stand-up then starts from the robot
+// the activation hands over, not from a plan that ran on while nothing followed it.
 
 #include <chrono>
 #include <numbers>
@@ -185,6 +187,8 @@ int planner_main(const runtime::CommandLine& command_line) {
   msg::HalStatus status_msg;
   HalStatus bridge_status;
   bool bridge_active = false;
+  bool bridge_heard = false;  // a hal/status has come: before, commands are submitted at once
+  std::optional<OperatorCommand> held_command;
   runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command"),
       status_rejects("hal/status");
 
@@ -214,17 +218,31 @@ int planner_main(const runtime::CommandLine& command_line) {
         return sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
       });
     }
-    runtime::drain(command_reader, command_msg, command, command_rejects,
-                   [&](const OperatorCommand& sample) { submit(planner, sample, "operator"); });
+    runtime::drain(command_reader, command_msg, command, command_rejects, [&](const OperatorCommand& sample) {
+      const bool moves = sample.action == OperatorAction::kStand || sample.action == OperatorAction::kCrawl;
+      if (bridge_heard && !bridge_active && moves) {
+        held_command = sample;
+        GROOVE_LOG_INFO("operator command '%s': held until the bridge is active (it is %s)",
+                        action_name(sample.action), to_string(bridge_status.mode));
+        return;
+      }
+      held_command.reset();
+      submit(planner, sample, "operator");
+    });
     runtime::drain(status_reader, status_msg, bridge_status, status_rejects, [&](const HalStatus& status) {
       const bool active = status.mode == HalMode::kActive;
+      bridge_heard = true;
       if (bridge_active && !active && planner.mode() != PlannerMode::kIdle) {
         GROOVE_LOG_WARN("tick %llu: the bridge left active (%s): %s -> idle", static_cast<unsigned long long>(status.tick),
                         status.last_event.data(), to_string(planner.mode()));
-        planner.reset();
+        planner.abandon_plan();
         last_mode = planner.mode();
       }
       bridge_active = active;
+      if (active && held_command) {
+        submit(planner, *held_command, "held operator");
+        held_command.reset();
+      }
     });
     // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout.
     while (const auto pending = sync.pending()) {

@@ -85,7 +85,20 @@ void noise(const Parameters& p, sim::SimConfig& c) {
   c.imu_noise.accel_stddev_m_s2 = p.get_vector3("sim.noise.accel_stddev_m_s2", spread);
 }
 
-driver::SafetyConfig safety(const Parameters& s, const model::Model& model, const model::JointMap& map) {
+// A per-joint-type triple (HAA, HFE, KFE) of the file for every leg.
+JointVector per_leg(const LegVector& haa_hfe_kfe) {
+  JointVector v;
+  for (const Leg leg : kLegs) v.segment<kJointsPerLeg>(joint_index(leg, LegJoint::HAA)) = haa_hfe_kfe;
+  return v;
+}
+
+LegVector leg_vector(const Parameters& p, const std::string& key, Range range) {
+  const std::vector<double> values = p.get_doubles(key, kJointsPerLeg, range);
+  return Eigen::Map<const LegVector>(values.data());
+}
+
+driver::SafetyConfig safety(const Parameters& s, const model::Model& model, const model::JointMap& map,
+                            double period_s) {
   driver::SafetyConfig c;
   for (int i = 0; i < kNumJoints; ++i) {
     const model::Joint& joint = model.joints()[static_cast<std::size_t>(map.model_joint(i))];
@@ -94,12 +107,30 @@ driver::SafetyConfig safety(const Parameters& s, const model::Model& model, cons
     c.q_max_rad[i] = joint.upper;
     c.qd_max_rad_s[i] = joint.velocity;
   }
+  c.period_s = period_s;
   c.damping_Nm_s_rad = s.get_double("safety.damping_Nm_s_rad", {1e-6, 1e4});
+  c.watchdog_ticks = driver::ticks_for("safety.watchdog_timeout_s", s.get_double("safety.watchdog_timeout_s", {1e-4, 60.0}),
+                                       period_s);
   c.soft_limit_margin_rad = s.get_double("safety.soft_limit_margin_rad", {0.0, 1.0});
   c.soft_limit_stiffness_Nm_rad = s.get_double("safety.soft_limit_stiffness_Nm_rad", kNonNegative);
   c.soft_limit_damping_Nm_s_rad = s.get_double("safety.soft_limit_damping_Nm_s_rad", kNonNegative);
   c.kp_max_Nm_rad = s.get_double("safety.kp_max_Nm_rad", kNonNegative);
   c.kd_max_Nm_s_rad = s.get_double("safety.kd_max_Nm_s_rad", kNonNegative);
+  // The fold per joint type of the front and the hind legs; the same angles fold the left and the
+  // right leg alike (HyQ's URDF mirrors their joint frames: its standing pose is HAA -0.2 on all four).
+  const LegVector front = leg_vector(s, "safety.lowering.fold_front_rad", {-10.0, 10.0});
+  const LegVector hind = leg_vector(s, "safety.lowering.fold_hind_rad", {-10.0, 10.0});
+  for (const Leg leg : kLegs) {
+    c.lowering_fold_rad.segment<kJointsPerLeg>(joint_index(leg, LegJoint::HAA)) = is_front(leg) ? front : hind;
+  }
+  c.lowering_kp_Nm_rad = per_leg(leg_vector(s, "safety.lowering.kp_Nm_rad", {1e-6, 1e5}));
+  c.lowering_kd_Nm_s_rad = per_leg(leg_vector(s, "safety.lowering.kd_Nm_s_rad", kNonNegative));
+  c.lowering_ticks = driver::ticks_for("safety.lowering.duration_s", s.get_double("safety.lowering.duration_s", {1e-4, 60.0}),
+                                       period_s);
+  c.reading_margin_rad = s.get_double("safety.lowering.reading_margin_rad", {0.0, 1.0});
+  c.activation_blend_ticks =
+      driver::ticks_for("safety.activation_blend_s", s.get_double("safety.activation_blend_s", {1e-4, 10.0}), period_s);
+  c.validate();
   return c;
 }
 
@@ -136,10 +167,11 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   c.start = parse_start_pose(p.get_choice("bridge.start", {"resting", "standing"}));
   if (overrides.start) c.start = *overrides.start;
 
-  c.safety = safety(s, out.model, map);
-  c.watchdog_timeout_s = s.get_double("safety.watchdog_timeout_s", {1e-4, 60.0});
-  c.safety.watchdog_ticks = driver::watchdog_ticks_for(c.watchdog_timeout_s, 1.0 / c.rate_hz);
-  c.safety.validate();
+  try {
+    c.safety = safety(s, out.model, map, 1.0 / c.rate_hz);
+  } catch (const std::invalid_argument& e) {  // the cross-field checks and tick conversions
+    throw std::invalid_argument(s.source() + ": " + e.what());
+  }
 
   sim::SimConfig& sim = c.sim;
   sim::WallOverrides walls;

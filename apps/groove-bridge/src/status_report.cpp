@@ -17,17 +17,6 @@ void copy_text(std::string_view text, char* out, std::size_t capacity) {
 
 }  // namespace
 
-const char* to_string(HalMode mode) {
-  switch (mode) {
-    case HalMode::kIdle: return "idle";
-    case HalMode::kActive: return "active";
-    case HalMode::kDamping: return "damping";
-    case HalMode::kEStop: return "e-stop";
-    case HalMode::kFault: return "fault";
-  }
-  return "?";
-}
-
 const char* to_string(ModeRequest request) {
   switch (request) {
     case ModeRequest::kActivate: return "activate";

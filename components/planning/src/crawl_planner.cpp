@@ -63,6 +63,10 @@ Eigen::Vector3d vertical_projection(const Eigen::Vector2d& xy, const Eigen::Vect
   return {xy.x(), xy.y(), z};
 }
 
+// A kept terrain plane is used for a stand-up while every stance foot of its side is this close
+// to it (along its normal); the lowering of the HAL moves a foot by millimetres.
+constexpr double kKeptPlaneTolerance_m = 0.02;
+
 }  // namespace
 
 const char* to_string(CommandStatus status) {
@@ -166,11 +170,13 @@ void CrawlPlanner::reset() {
   gait_next_ = GaitFrame{};
   gait_initialised_ = false;
   cycle_leg_ = 0;
+  backward_cycle_ = false;
   phase_ = Phase::kShift;
   swing_leg_ = kCrawlOrder[0];
   swing_t0_ = 0.0;
   swing_held_ = false;
   landing_ = false;
+  standup_landing_ = false;
   halt_t_ = 0.0;
   halt_load_fraction_.fill(1.0);
   sliding_since_s_.reset();
@@ -181,6 +187,12 @@ void CrawlPlanner::reset() {
   distance_m_ = 0.0;
   crawl_origin_xy_.setZero();
   steps_completed_ = 0;
+}
+
+void CrawlPlanner::abandon_plan() {
+  const std::array<SidePlaneEstimator, 2> planes = planes_;
+  reset();
+  planes_ = planes;
 }
 
 CommandStatus CrawlPlanner::submit(const OperatorCommand& command) {
@@ -226,7 +238,7 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
     // While the feet take the robot's weight their spheres sink into the terrain along its normal
     // (millimetres): positions from then are no samples of the surface, so the planes start over
     // from the loaded feet until the load has settled.
-    if (mode_ == PlannerMode::kStandUp && t - stand_up_t0_ < config_.plane_sample_settle_s) {
+    if (mode_ == PlannerMode::kStandUp && !standup_landing_ && t - stand_up_t0_ < config_.plane_sample_settle_s) {
       foothold_W_ = kinematics_.p_WF();
       init_normals();
     } else {
@@ -236,10 +248,14 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
 
   switch (mode_) {
     case PlannerMode::kIdle:
-      if (usable && (goal_ == Goal::kStand || goal_ == Goal::kCrawl)) start_stand_up(t);
+      if (usable && (goal_ == Goal::kStand || goal_ == Goal::kCrawl)) start_stand_up(t, base);
       break;
     case PlannerMode::kStandUp:
-      if (t >= segment_.end()) mode_ = PlannerMode::kStand;
+      if (standup_landing_) {
+        advance_standup_landing(t, base);
+      } else if (t >= segment_.end()) {
+        mode_ = PlannerMode::kStand;
+      }
       break;
     case PlannerMode::kSitDown:
       if (t >= segment_.end()) {
@@ -286,7 +302,24 @@ PlannerStatus CrawlPlanner::step(const BaseState& base, const HalState& hal, std
 
 // ---- mode entries ------------------------------------------------------------------------------
 
-void CrawlPlanner::start_stand_up(double t) {
+void CrawlPlanner::start_stand_up(double t, const BaseState& base) {
+  // One foot carrying nothing while the other three carry the robot: the robot was lowered with
+  // that foot in the air (the controller was lost mid-swing). It is put down before the robot
+  // rises, since standing up on it would load a foot that touches nothing. At the start of a
+  // run no foot carries anything yet (no torque was applied), so that start rises at once.
+  int unloaded = 0;
+  Leg unloaded_leg = Leg::LF;
+  for (const Leg leg : kLegs) {
+    if (!carries_load(leg, base)) {
+      ++unloaded;
+      unloaded_leg = leg;
+    }
+  }
+  if (unloaded == 1 && !standup_landing_) {
+    start_standup_landing(t, unloaded_leg);
+    return;
+  }
+  standup_landing_ = false;
   stand_up_t0_ = t;
   foothold_W_ = kinematics_.p_WF();
   for (auto& s : stance_) s = true;
@@ -298,6 +331,53 @@ void CrawlPlanner::start_stand_up(double t) {
   begin_segment(t, config_.stand_up_duration_s, Eigen::Vector3d(xy.x(), xy.y(), mean_foothold_z() + stand_height()),
                 trunk_target(yaw_of(kinematics_.q_WB())));
   mode_ = PlannerMode::kStandUp;
+}
+
+void CrawlPlanner::start_standup_landing(double t, Leg leg) {
+  foothold_W_ = kinematics_.p_WF();
+  for (auto& s : stance_) s = true;
+  stance_[at(leg)] = false;
+  init_normals();
+  // The foot goes down along its side's normal (from the other foot's contact force while the
+  // side has one foothold: on a wall, perpendicular to it, since going straight down it would
+  // slide) at the search speed, to the plane of the other foot on its side and up to
+  // search_depth_m beyond; contact ends it anywhere.
+  const Eigen::Vector3d& p_WF = foothold_W_[at(leg)];
+  const Eigen::Vector3d& n_W = n_W_[at(leg)];
+  double height_m = 0.0;
+  for (const Leg other : kLegs) {
+    if (other != leg && is_left(other) == is_left(leg)) height_m = (p_WF - foothold_W_[at(other)]).dot(n_W);
+  }
+  SwingPlan down;
+  down.p_start_W = down.p_target_W = p_WF;
+  down.n_start_W = down.n_target_W = n_W;
+  down.height_m = 0.0;
+  down.duration_s = 1.0 / config_.rate_hz;
+  down.search_depth_m = std::max(0.0, height_m) + config_.search_depth_m;
+  down.search_duration_s = kMinJerkPeakRate * down.search_depth_m / config_.search_speed_m_s;
+  swing_.plan(down);
+  swing_target_n_W_ = n_W;
+  swing_leg_ = leg;
+  swing_t0_ = t;
+  swing_held_ = false;
+  // The robot holds still on the other three feet meanwhile.
+  segment_.p1 = kinematics_.p_WC();
+  segment_.q1 = kinematics_.q_WB();
+  begin_segment(t, swing_.search_end(), segment_.p1, segment_.q1);
+  standup_landing_ = true;
+  mode_ = PlannerMode::kStandUp;
+}
+
+void CrawlPlanner::advance_standup_landing(double t, const BaseState& base) {
+  if (contact(swing_leg_, base)) {
+    touch_down_t_[at(swing_leg_)] = t;  // its load ramps in during the stand-up
+    start_stand_up(t, base);
+  } else if (t - swing_t0_ >= swing_.search_end()) {
+    held_swing_p_W_ = swing_.sample(swing_.search_end()).p_W;
+    swing_held_ = true;
+    standup_landing_ = false;
+    halt(HaltReason::kTouchDownNotFound, t);
+  }
 }
 
 void CrawlPlanner::start_sit_down(double t) {
@@ -338,8 +418,6 @@ void CrawlPlanner::start_crawl(double t) {
 // ---- gait --------------------------------------------------------------------------------------
 
 void CrawlPlanner::start_step(double t) {
-  const Leg leg = kCrawlOrder[static_cast<std::size_t>(cycle_leg_)];
-  swing_leg_ = leg;
   if (cycle_leg_ == 0) {
     // A new cycle: the gait frame's next pose from the latest crawl command.
     const double cycle_s = kNumLegs * (config_.shift_duration_s + config_.swing_duration_s);
@@ -351,7 +429,11 @@ void CrawlPlanner::start_step(double t) {
         std::clamp(c.yaw_rate_rad_s, -config_.max_yaw_rate_rad_s, config_.max_yaw_rate_rad_s) * cycle_s;
     gait_next_.yaw = gait_.yaw + yaw_step;
     gait_next_.xy = gait_.xy + rotated(gait_.yaw + 0.5 * yaw_step, step);
+    // Each step goes to the leg that trails: backwards the front legs do.
+    backward_cycle_ = step.x() < 0.0;
   }
+  const Leg leg = (backward_cycle_ ? kBackwardCrawlOrder : kCrawlOrder)[static_cast<std::size_t>(cycle_leg_)];
+  swing_leg_ = leg;
 
   // CoM: the point of the other three feet's triangle nearest to the progression point that keeps
   // the margin. The progression point advances a quarter of the cycle's displacement per step and
@@ -520,6 +602,13 @@ double CrawlPlanner::search_duration_s() const {
                                       : 1.0 / config_.rate_hz;
 }
 
+bool CrawlPlanner::carries_load(Leg leg, const BaseState& base) const {
+  if (config_.contact_source == ContactSource::kProbability) {
+    return base.contact_probability[at(leg)] >= config_.contact_probability_threshold;
+  }
+  return kinematics_.force_valid()[at(leg)] && kinematics_.f_W()[at(leg)].norm() >= config_.contact_force_threshold_N;
+}
+
 bool CrawlPlanner::contact(Leg leg, const BaseState& base) const {
   if (config_.contact_source == ContactSource::kProbability) {
     return base.contact_probability[at(leg)] >= config_.contact_probability_threshold;
@@ -586,14 +675,40 @@ void CrawlPlanner::init_normals() {
   }
   for (std::size_t side = 0; side < 2; ++side) {
     SidePlaneEstimator& plane = planes_[side];
+    // The side's plane is kept (abandon_plan(), or a stand-up after a sit-down) if the side's
+    // stance feet are on it: the base state may come from an estimator restarted since, whose
+    // world frame is another one.
+    bool feet_on_plane = plane.estimate().kind == PlaneFitKind::kPlane;
+    for (const Leg leg : kLegs) {
+      if (feet_on_plane && side_of(leg) == side && stance_[at(leg)]) {
+        const PlaneFit& fit = plane.estimate();
+        feet_on_plane = std::abs((foothold_W_[at(leg)] - fit.p_W).dot(fit.n_W)) <= kKeptPlaneTolerance_m;
+      }
+    }
+    if (feet_on_plane) {
+      // A foot that is not where it last sampled the plane is a new sample of it.
+      for (const Leg leg : kLegs) {
+        const auto i = at(leg);
+        if (side_of(leg) != side || !stance_[i]) continue;
+        if ((foothold_W_[i] - last_sample_W_[i]).norm() < config_.plane_sample_spacing_m) continue;
+        plane.add(foothold_W_[i]);
+        last_sample_W_[i] = foothold_W_[i];
+      }
+      for (const Leg leg : kLegs) {
+        if (side_of(leg) == side) n_W_[at(leg)] = plane.estimate().n_W;
+      }
+      continue;
+    }
     plane.reset(config_.plane_window, config_.plane_min_spread_m);
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
     for (const Leg leg : kLegs) {
-      if (side_of(leg) == side && kinematics_.force_valid()[at(leg)]) force += 0.5 * kinematics_.f_W()[at(leg)];
+      if (side_of(leg) == side && stance_[at(leg)] && kinematics_.force_valid()[at(leg)]) {
+        force += 0.5 * kinematics_.f_W()[at(leg)];
+      }
     }
     if (force.norm() >= config_.prior_force_threshold_N) plane.set_prior(force.normalized());
     for (const Leg leg : kLegs) {
-      if (side_of(leg) != side) continue;
+      if (side_of(leg) != side || !stance_[at(leg)]) continue;
       plane.add(foothold_W_[at(leg)]);
       last_sample_W_[at(leg)] = foothold_W_[at(leg)];
     }
@@ -692,14 +807,6 @@ void CrawlPlanner::fill(double t, std::uint64_t tick, PlannerReference& out) con
     out.stance[i] = stance_[i];
     out.p_WF[i] = foothold_W_[i];
   }
-  const bool gait = mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping ||
-                    (mode_ == PlannerMode::kHalted && gait_initialised_);
-  if (!gait) return;
-  const double step_s = config_.shift_duration_s + config_.swing_duration_s;
-  double within = 0.0;
-  if (phase_ == Phase::kShift) within = (t - segment_.t0) / step_s;
-  if (phase_ == Phase::kSwing) within = (config_.shift_duration_s + t - swing_t0_) / step_s;
-  out.gait_phase = (cycle_leg_ + std::clamp(within, 0.0, 1.0 - 1e-9)) / kNumLegs;
   const std::size_t swing = at(swing_leg_);
   const auto ramp = [](double elapsed, double duration) {
     return duration > 0.0 ? std::max(kMinLoadFraction, min_jerk(elapsed, 0.0, duration).s) : 1.0;
@@ -716,7 +823,16 @@ void CrawlPlanner::fill(double t, std::uint64_t tick, PlannerReference& out) con
     for (std::size_t i = 0; i < kNumLegs; ++i) {
       if (stance_[i]) out.load_fraction[i] = ramp(t - touch_down_t_[i], config_.load_duration_s);
     }
-    if (phase_ == Phase::kShift && stance_[swing]) {
+  }
+  const bool gait = mode_ == PlannerMode::kCrawl || mode_ == PlannerMode::kStopping ||
+                    (mode_ == PlannerMode::kHalted && gait_initialised_);
+  if (gait) {
+    const double step_s = config_.shift_duration_s + config_.swing_duration_s;
+    double within = 0.0;
+    if (phase_ == Phase::kShift) within = (t - segment_.t0) / step_s;
+    if (phase_ == Phase::kSwing) within = (config_.shift_duration_s + t - swing_t0_) / step_s;
+    out.gait_phase = (cycle_leg_ + std::clamp(within, 0.0, 1.0 - 1e-9)) / kNumLegs;
+    if (mode_ != PlannerMode::kHalted && phase_ == Phase::kShift && stance_[swing]) {
       out.load_fraction[swing] =
           std::min(out.load_fraction[swing], ramp(segment_.end() - t, config_.unload_duration_s));
     }

@@ -10,11 +10,16 @@ namespace groove::driver {
 
 namespace {
 
+// "SafetyConfig.field[4] (RF HFE) = value: requirement" (joint order of robot.hpp); joint < 0:
+// a scalar field.
 [[noreturn]] void reject_field(std::string_view field, int joint, double value,
                                std::string_view requirement) {
   std::ostringstream msg;
   msg << "SafetyConfig." << field;
-  if (joint >= 0) msg << "[" << joint << "]";
+  if (joint >= 0) {
+    msg << "[" << joint << "] (" << kLegNames[static_cast<std::size_t>(joint / kJointsPerLeg)] << " "
+        << kLegJointNames[static_cast<std::size_t>(joint % kJointsPerLeg)] << ")";
+  }
   msg << " = " << value << ": " << requirement;
   throw std::invalid_argument(msg.str());
 }
@@ -28,6 +33,13 @@ void require_positive(std::string_view field, const JointVector& v) {
 void require_non_negative(std::string_view field, double value) {
   if (!(value >= 0.0) || !std::isfinite(value)) {
     reject_field(field, -1, value, "must be finite and >= 0");
+  }
+}
+
+void require_within(std::string_view field, const JointVector& v, double min, double max,
+                    std::string_view requirement) {
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (!(v[j] >= min && v[j] <= max)) reject_field(field, j, v[j], requirement);
   }
 }
 
@@ -59,20 +71,38 @@ void SafetyConfig::validate() const {
     reject_field("damping_Nm_s_rad", -1, damping_Nm_s_rad, "must be finite and > 0");
   }
   if (watchdog_ticks < 1) reject_field("watchdog_ticks", -1, watchdog_ticks, "must be >= 1");
+  if (!(period_s > 0.0) || !std::isfinite(period_s)) {
+    reject_field("period_s", -1, period_s, "must be finite and > 0");
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double range = q_max_rad[j] - q_min_rad[j];
+    if (!(std::abs(lowering_fold_rad[j]) <= range)) {
+      reject_field("lowering_fold_rad", j, lowering_fold_rad[j],
+                   "must be finite and at most the joint's range q_max_rad - q_min_rad (" + std::to_string(range) + ")");
+    }
+  }
+  require_within("lowering_kp_Nm_rad", lowering_kp_Nm_rad, std::numeric_limits<double>::min(), kp_max_Nm_rad,
+                 "must be > 0 and <= kp_max_Nm_rad (" + std::to_string(kp_max_Nm_rad) + ")");
+  require_within("lowering_kd_Nm_s_rad", lowering_kd_Nm_s_rad, 0.0, kd_max_Nm_s_rad,
+                 "must be >= 0 and <= kd_max_Nm_s_rad (" + std::to_string(kd_max_Nm_s_rad) + ")");
+  if (lowering_ticks < 1) reject_field("lowering_ticks", -1, lowering_ticks, "must be >= 1");
+  require_non_negative("reading_margin_rad", reading_margin_rad);
+  if (activation_blend_ticks < 1) {
+    reject_field("activation_blend_ticks", -1, activation_blend_ticks, "must be >= 1");
+  }
 }
 
-std::uint32_t watchdog_ticks_for(double timeout_s, double period_s) {
-  if (!(timeout_s > 0.0) || !std::isfinite(timeout_s)) {
-    throw std::invalid_argument("watchdog timeout " + std::to_string(timeout_s) +
-                                " s: must be finite and > 0");
+std::uint32_t ticks_for(std::string_view what, double duration_s, double period_s) {
+  const std::string name(what);
+  if (!(duration_s > 0.0) || !std::isfinite(duration_s)) {
+    throw std::invalid_argument(name + " " + std::to_string(duration_s) + " s: must be finite and > 0");
   }
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
-    throw std::invalid_argument("HAL period " + std::to_string(period_s) +
-                                " s: must be finite and > 0");
+    throw std::invalid_argument("HAL period " + std::to_string(period_s) + " s: must be finite and > 0");
   }
-  const double ticks = std::round(timeout_s / period_s);
+  const double ticks = std::round(duration_s / period_s);
   if (ticks < 1.0 || ticks > static_cast<double>(std::numeric_limits<std::uint32_t>::max())) {
-    throw std::invalid_argument("watchdog timeout " + std::to_string(timeout_s) + " s at period " +
+    throw std::invalid_argument(name + " " + std::to_string(duration_s) + " s at period " +
                                 std::to_string(period_s) + " s: must be between 1 and 2^32-1 ticks");
   }
   return static_cast<std::uint32_t>(ticks);
@@ -91,16 +121,29 @@ std::string_view to_string(RejectReason reason) {
   return "unknown";
 }
 
+std::string_view to_string(SafeTorque law) {
+  switch (law) {
+    case SafeTorque::kDamping: return "damping";
+    case SafeTorque::kLowering: return "lowering";
+    case SafeTorque::kHolding: return "holding the lowered posture";
+    case SafeTorque::kPureDamping: return "pure damping";
+    case SafeTorque::kZero: return "zero torque";
+  }
+  return "unknown";
+}
+
 SafetyLayer::SafetyLayer(const SafetyConfig& config) : config_(config) {
   config_.validate();
   soft_lower_rad_ = config_.q_min_rad.array() + config_.soft_limit_margin_rad;
   soft_upper_rad_ = config_.q_max_rad.array() - config_.soft_limit_margin_rad;
+  reading_lower_rad_ = config_.q_min_rad.array() - config_.reading_margin_rad;
+  reading_upper_rad_ = config_.q_max_rad.array() + config_.reading_margin_rad;
   out_.status.mode = mode_;
 }
 
 const SafetyOutput& SafetyLayer::step(const HalState& state, const SafetyInputs& inputs) noexcept {
   const std::uint64_t tick = state.tick;
-  for (const ModeRequest request : inputs.mode_requests) apply_request(request, tick);
+  for (const ModeRequest request : inputs.mode_requests) apply_request(request, state);
 
   const bool state_finite = all_finite(state.q_rad) && all_finite(state.qd_rad_s);
   const bool tick_went_back = has_state_tick_ && tick < last_state_tick_;
@@ -120,35 +163,59 @@ const SafetyOutput& SafetyLayer::step(const HalState& state, const SafetyInputs&
   }
 
   if (mode_ == HalMode::kActive && watchdog_expired(tick)) {
-    mode_ = HalMode::kDamping;
+    enter_damping(state);
     ++out_.status.watchdog_trips;
   }
 
   JointVector& tau = out_.torque.tau_Nm;
   out_.command_applied = false;
+  out_.command_weight = 0.0;
   switch (mode_) {
-    case HalMode::kActive:
+    case HalMode::kActive: {
+      out_.safe_torque = activated_from_ == HalMode::kDamping ? damping_law(state) : SafeTorque::kDamping;
+      safe_torque(out_.safe_torque, state, tau);
       if (has_command_ && tick - command_.tick <= config_.watchdog_ticks) {
-        tau = command_.tau_ff_Nm.array() +
-              command_.kp_Nm_rad.array() * (command_.q_des_rad - state.q_rad).array() +
-              command_.kd_Nm_s_rad.array() * (command_.qd_des_rad_s - state.qd_rad_s).array();
+        const JointVector commanded =
+            command_.tau_ff_Nm.array() +
+            command_.kp_Nm_rad.array() * (command_.q_des_rad - state.q_rad).array() +
+            command_.kd_Nm_s_rad.array() * (command_.qd_des_rad_s - state.qd_rad_s).array();
+        blend_ticks_ = std::min(blend_ticks_ + 1, config_.activation_blend_ticks);
+        if (blend_ticks_ == config_.activation_blend_ticks) {
+          tau = commanded;
+          out_.command_weight = 1.0;
+        } else {
+          const double w = static_cast<double>(blend_ticks_) / config_.activation_blend_ticks;
+          tau = (1.0 - w) * tau + w * commanded;
+          out_.command_weight = w;
+        }
         out_.command_applied = true;
-      } else {
-        tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
       }
       add_soft_limits(state, tau);
       break;
+    }
     case HalMode::kIdle:
-    case HalMode::kDamping:
-      tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      out_.safe_torque = SafeTorque::kDamping;
+      safe_torque(out_.safe_torque, state, tau);
       add_soft_limits(state, tau);
       break;
+    case HalMode::kDamping:
+      out_.safe_torque = damping_law(state);
+      safe_torque(out_.safe_torque, state, tau);
+      if (out_.safe_torque == SafeTorque::kPureDamping) {
+        out_.in_soft_band.reset();
+        was_in_soft_band_.reset();
+      } else {
+        add_soft_limits(state, tau);
+      }
+      break;
     case HalMode::kEStop:
-      tau = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      out_.safe_torque = SafeTorque::kPureDamping;
+      safe_torque(out_.safe_torque, state, tau);
       out_.in_soft_band.reset();
       was_in_soft_band_.reset();
       break;
     case HalMode::kFault:
+      out_.safe_torque = SafeTorque::kZero;
       tau.setZero();
       out_.in_soft_band.reset();
       was_in_soft_band_.reset();
@@ -169,22 +236,71 @@ const SafetyOutput& SafetyLayer::step(const HalState& state, const SafetyInputs&
   return out_;
 }
 
-void SafetyLayer::apply_request(ModeRequest request, std::uint64_t tick) noexcept {
+void SafetyLayer::apply_request(ModeRequest request, const HalState& state) noexcept {
   switch (request) {
     case ModeRequest::kActivate:
       if (mode_ == HalMode::kIdle || mode_ == HalMode::kDamping) {
+        activated_from_ = mode_;
+        // Idle's damping holds nothing up, so there is nothing to hand over from: the command
+        // takes over at once (see "Activation blend").
+        blend_ticks_ = mode_ == HalMode::kDamping ? 0 : config_.activation_blend_ticks;
         mode_ = HalMode::kActive;
-        activation_tick_ = tick;
+        activation_tick_ = state.tick;
       }
       break;
     case ModeRequest::kDamping:
-      if (mode_ == HalMode::kIdle || mode_ == HalMode::kActive) mode_ = HalMode::kDamping;
+      if (mode_ == HalMode::kIdle || mode_ == HalMode::kActive) enter_damping(state);
       break;
     case ModeRequest::kEStop:
       if (mode_ != HalMode::kFault) mode_ = HalMode::kEStop;
       break;
     case ModeRequest::kReset:
       mode_ = HalMode::kIdle;
+      break;
+  }
+}
+
+void SafetyLayer::enter_damping(const HalState& state) noexcept {
+  mode_ = HalMode::kDamping;
+  lowering_tick_ = state.tick;
+  lowering_q0_rad_ = state.q_rad;
+  lowered_q_rad_ = (state.q_rad + config_.lowering_fold_rad).cwiseMax(soft_lower_rad_).cwiseMin(soft_upper_rad_);
+  lowering_tau0_Nm_ = out_.torque.tau_Nm;  // still the torque written the tick before
+  readings_untrusted_ = false;
+}
+
+SafeTorque SafetyLayer::damping_law(const HalState& state) noexcept {
+  if (!readings_untrusted_) {
+    readings_untrusted_ = (state.q_rad.array() < reading_lower_rad_.array()).any() ||
+                          (state.q_rad.array() > reading_upper_rad_.array()).any();
+  }
+  if (readings_untrusted_) return SafeTorque::kPureDamping;
+  return state.tick - lowering_tick_ < config_.lowering_ticks ? SafeTorque::kLowering : SafeTorque::kHolding;
+}
+
+void SafetyLayer::safe_torque(SafeTorque law, const HalState& state, JointVector& tau_Nm) const noexcept {
+  const JointVector& kp = config_.lowering_kp_Nm_rad;
+  const JointVector& kd = config_.lowering_kd_Nm_s_rad;
+  switch (law) {
+    case SafeTorque::kDamping:
+    case SafeTorque::kPureDamping:
+      tau_Nm = -config_.damping_Nm_s_rad * state.qd_rad_s;
+      break;
+    case SafeTorque::kLowering: {
+      const double s = static_cast<double>(state.tick - lowering_tick_) / config_.lowering_ticks;
+      const JointVector travel_rad = lowered_q_rad_ - lowering_q0_rad_;
+      const JointVector q_ref_rad = lowering_q0_rad_ + s * travel_rad;
+      const JointVector qd_ref_rad_s = travel_rad / (config_.lowering_ticks * config_.period_s);
+      tau_Nm = lowering_tau0_Nm_.array() + kp.array() * (q_ref_rad - state.q_rad).array() +
+               kd.array() * (qd_ref_rad_s - state.qd_rad_s).array();
+      break;
+    }
+    case SafeTorque::kHolding:
+      tau_Nm = lowering_tau0_Nm_.array() + kp.array() * (lowered_q_rad_ - state.q_rad).array() -
+               kd.array() * state.qd_rad_s.array();
+      break;
+    case SafeTorque::kZero:
+      tau_Nm.setZero();
       break;
   }
 }

@@ -31,7 +31,9 @@ std::shared_ptr<const CdrType> every_construct() {
   for (const auto kind : {CdrKind::kBool, CdrKind::kChar, CdrKind::kOctet, CdrKind::kInt16, CdrKind::kUint16,
                           CdrKind::kInt32, CdrKind::kUint32, CdrKind::kInt64, CdrKind::kUint64, CdrKind::kFloat32,
                           CdrKind::kFloat64, CdrKind::kString}) {
-    sample->fields.push_back({"f" + std::to_string(static_cast<int>(kind)), primitive(kind)});
+    std::string name = "f";  // not "f" + to_string(): gcc 12 warns of a memcpy overlap in that (-Wrestrict)
+    name += std::to_string(static_cast<int>(kind));
+    sample->fields.push_back({name, primitive(kind)});
   }
   auto matrix = std::make_shared<CdrType>();
   matrix->kind = CdrKind::kArray;

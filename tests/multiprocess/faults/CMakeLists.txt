@@ -11,18 +11,18 @@ function(groove_fault_test name domain script)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests
             ${GROOVE_SOURCE_ROOT}/deploy/config ${domain} ${ARGN}
     WORKING_DIRECTORY ${work_dir})
-  set_tests_properties(${name} PROPERTIES LABELS multiprocess TIMEOUT 240)
+  set_tests_properties(${name} PROPERTIES LABELS multiprocess TIMEOUT 480)
 endfunction()
 
 # Kill matrix: VICTIM, the largest downward base speed in damping (m/s) and joint-torque step
-# after the re-activation (N m) allowed — README "Faults" gives the measured figures.
-groove_fault_test(faults_kill_estimator 71 run_kill.sh estimator 1.0 150)
-groove_fault_test(faults_kill_planner 72 run_kill.sh planner 1.0 150)
-groove_fault_test(faults_kill_wbc 73 run_kill.sh wbc 1.0 150)
-# Known to fail today (README "Faults"): plain joint damping lets HyQ drop at 1.7 m/s, and there is
-# no stand-up from a collapsed pose yet, so these three cells are reported as "Not Run
-# (Disabled)" by every CTest run until the safety layer lowers the robot gently (Step 11, open).
-set_tests_properties(faults_kill_estimator faults_kill_planner faults_kill_wbc PROPERTIES DISABLED TRUE)
+# after the re-activation (N m) allowed — README "Faults" gives the measured figures. Sink speed:
+# the safety layer's lowering measured 0.13-0.18 m/s in these cells (0.16 m/s at most over 21
+# kill moments of a crawl cycle in-process): 0.25 m/s. Torque step: the recovery (held stand,
+# activation blend, the stand-up putting a foot left in the air down first) measured 38-84 N m
+# (the crawl's own touch-downs step 59 N m): 120 N m, below the joints' 150 N m limit.
+groove_fault_test(faults_kill_estimator 71 run_kill.sh estimator 0.25 120)
+groove_fault_test(faults_kill_planner 72 run_kill.sh planner 0.25 120)
+groove_fault_test(faults_kill_wbc 73 run_kill.sh wbc 0.25 120)
 
 # The injector, the GROOVE_FAULTS syntax and the rejection of bad values on every input topic.
 groove_add_unit_test(fault_injection_test SOURCES fault_injection_test.cpp

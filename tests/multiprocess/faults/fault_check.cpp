@@ -1,19 +1,25 @@
 // fault_check: judges a recording (MCAP, groove-topic record --all) of a fault test.
 //
 //   fault_check FILE.mcap --watchdog-ticks N [--expect damping|none] [--max-sink-speed M_S]
-//               [--max-torque-step NM] [--stand-tolerance-m T] [--max-tilt-deg D]
+//               [--max-torque-step NM] [--stand-height-m H --stand-tolerance-m T] [--max-tilt-deg D]
 //
 // Every sample of every groove topic must decode and pass runtime::from_msg (no NaN or Inf, no
 // out-of-range value anywhere in the recording). With --expect damping (a kill cell):
 //   - the bridge went from active to damping by its watchdog, at most N + 1 ticks after the tick
 //     of the last command in force (from hal/status last_event);
-//   - between that trip and the next activation the base sank no faster than --max-sink-speed
-//     (sim/ground_truth, downward base speed) and did not tilt by more than --max-tilt-deg (30°);
-//   - after the re-activation the largest tick-to-tick change of any applied joint torque
+//   - between that trip and the next activation (the damped window: it ends one hal/status
+//     period before the first status showing active again, since the activation came up to a
+//     period earlier) the base sank no faster than --max-sink-speed (sim/ground_truth, downward
+//     base speed) and did not tilt by more than --max-tilt-deg (30°);
+//   - from the end of that window on the largest tick-to-tick change of any applied joint torque
 //     (hal/state joint_torque: the simulated sensor without noise is the torque applied) is at
-//     most --max-torque-step, and the last ground-truth base height is within --stand-tolerance-m
-//     of the height the base had at the last command before the fault (crawling).
-// Prints the figures (`figure: name value`) and exits 1 on the first violated check.
+//     most --max-torque-step, and at the end the CoM stands --stand-height-m (the planner's
+//     stand.com_height_m) above the mean height of the foot centres, within --stand-tolerance-m.
+// Figures besides those checked: base height at the trip, at rest and the lowest; the time from
+// the trip until the base moves vertically slower than 1 cm/s for the rest of the damped window
+// (time_to_rest_s, absent if it never does); where the largest recovery step was (ticks after the
+// first active status, joint index). Prints the figures (`figure: name value`) and exits 1 on the
+// first violated check.
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +60,7 @@ struct Options {
   bool expect_damping = false;
   double max_sink_speed_m_s = 0.0;
   double max_torque_step_Nm = 0.0;
+  double stand_height_m = 0.0;
   double stand_tolerance_m = 0.0;
   double max_tilt_deg = 30.0;
 };
@@ -80,6 +87,8 @@ Options parse(int argc, char** argv) {
       o.max_tilt_deg = number(value(), "--max-tilt-deg");
     } else if (arg == "--stand-tolerance-m") {
       o.stand_tolerance_m = number(value(), "--stand-tolerance-m");
+    } else if (arg == "--stand-height-m") {
+      o.stand_height_m = number(value(), "--stand-height-m");
     } else if (o.file.empty() && arg.rfind("--", 0) != 0) {
       o.file = arg;
     } else {
@@ -96,6 +105,7 @@ struct Recording {
   std::vector<HalStatus> status;
   std::vector<HalState> hal;
   std::vector<GroundTruth> truth;
+  std::optional<std::uint64_t> crawl_start_tick;  // the first planner/reference in mode crawl
 };
 
 template <class Message, class Plain>
@@ -160,6 +170,9 @@ Recording read(const std::string& path) {
       ok = estimate.decode(payload, estimate_value);
     } else if (topic == runtime::topics::kPlannerReference.name) {
       ok = reference.decode(payload, reference_value);
+      if (ok && reference_value.mode == PlannerMode::kCrawl && !r.crawl_start_tick) {
+        r.crawl_start_tick = reference_value.tick;
+      }
     } else if (topic == runtime::topics::kOperatorCommand.name) {
       ok = operator_command.decode(payload, operator_value);
     } else if (topic == runtime::topics::kSystemMode.name) {
@@ -174,6 +187,9 @@ Recording read(const std::string& path) {
 }
 
 void figure(const char* name, double value) { std::printf("figure: %s %.6g\n", name, value); }
+
+// Below this vertical base speed the robot counts as at rest.
+constexpr double kRestSpeed_m_s = 0.01;
 
 double tilt_deg(const Eigen::Quaterniond& q_WB) {
   const Eigen::Vector3d z_B_W = q_WB * Eigen::Vector3d::UnitZ();
@@ -191,18 +207,31 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(bad));
     if (bad > 0) fail(topic + ": " + std::to_string(bad) + " samples with NaN, Inf or an out-of-range value");
   }
-  if (r.hal.empty() || r.truth.empty() || r.status.empty()) fail("the recording lacks hal/state, sim/ground_truth or hal/status");
+  if (r.hal.size() < 2 || r.truth.empty() || r.status.empty()) fail("the recording lacks hal/state, sim/ground_truth or hal/status");
+  // The HAL period from the stamps (lockstep: tick k is stamped k periods).
+  const HalState& first = r.hal.front();
+  const HalState& last_state = r.hal.back();
+  const double period_s = static_cast<double>(last_state.stamp_ns - first.stamp_ns) * 1e-9 /
+                          static_cast<double>(last_state.tick - first.tick);
 
-  // Largest tick-to-tick change of an applied joint torque over hal/state ticks [from, to).
+  // Largest tick-to-tick change of an applied joint torque over hal/state ticks [from, to), and
+  // the tick and joint where it happened.
+  struct TorqueStep {
+    double step_Nm = 0.0;
+    std::uint64_t tick = 0;
+    int joint = 0;
+  };
   const auto torque_step = [&](std::uint64_t from, std::uint64_t to) {
-    double step = 0.0;
+    TorqueStep largest;
     for (std::size_t i = 1; i < r.hal.size(); ++i) {
       const HalState& a = r.hal[i - 1];
       const HalState& b = r.hal[i];
       if (b.tick < from || b.tick >= to || b.tick != a.tick + 1) continue;
-      step = std::max(step, (b.tau_measured_Nm - a.tau_measured_Nm).cwiseAbs().maxCoeff());
+      int joint = 0;
+      const double step = (b.tau_measured_Nm - a.tau_measured_Nm).cwiseAbs().maxCoeff(&joint);
+      if (step > largest.step_Nm) largest = {step, b.tick, joint};
     }
-    return step;
+    return largest;
   };
 
   if (!o.expect_damping) {
@@ -211,7 +240,7 @@ int main(int argc, char** argv) {
         fail("the bridge left active at tick " + std::to_string(s.tick) + ": " + s.last_event.data());
       }
     }
-    figure("max_torque_step_Nm", torque_step(0, ~0ULL));
+    figure("max_torque_step_Nm", torque_step(0, ~0ULL).step_Nm);
     std::printf("PASS: every sample valid, the bridge never left active\n");
     return 0;
   }
@@ -233,49 +262,76 @@ int main(int argc, char** argv) {
   if (latency > o.watchdog_ticks + 1) {
     fail("damping " + std::to_string(latency) + " ticks after the last command, limit " + std::to_string(o.watchdog_ticks + 1));
   }
-  // The re-activation: the first hal/status active after the trip.
+  // The re-activation: the first hal/status active after the trip. hal/status comes once per
+  // status period, so the activation itself was up to one period earlier: the damped window ends
+  // a period before that status, and the recovery's torque window starts there.
   std::optional<std::uint64_t> reactivated;
   for (std::size_t i = *trip; i < r.status.size() && !reactivated; ++i) {
     if (r.status[i].mode == HalMode::kActive) reactivated = r.status[i].tick;
   }
-  const std::uint64_t damped_until = reactivated.value_or(~0ULL);
+  const std::uint64_t status_period = r.status.size() > 1 ? r.status[1].tick - r.status[0].tick : 1;
+  const std::uint64_t damped_until =
+      reactivated ? (*reactivated > status_period ? *reactivated - status_period : 0) : ~0ULL;
   double sink = 0.0, tilt = 0.0;
   for (const GroundTruth& t : r.truth) {
     if (t.tick < trip_tick || t.tick >= damped_until) continue;
     sink = std::max(sink, -t.v_WB.z());
     tilt = std::max(tilt, tilt_deg(t.q_WB));
   }
-  double lowest = 1e9;
+  // At rest: from the first tick after which the base moves vertically slower than 1 cm/s until
+  // the re-activation.
+  double lowest = 1e9, trip_height = 0.0, rest_height = 0.0;
+  std::optional<std::uint64_t> rest_tick;
   for (const GroundTruth& t : r.truth) {
-    if (t.tick >= trip_tick && t.tick < damped_until) lowest = std::min(lowest, t.p_WB.z());
+    if (t.tick < trip_tick || t.tick >= damped_until) continue;
+    if (t.tick == trip_tick) trip_height = t.p_WB.z();
+    lowest = std::min(lowest, t.p_WB.z());
+    if (std::abs(t.v_WB.z()) >= kRestSpeed_m_s) {
+      rest_tick.reset();
+    } else if (!rest_tick) {
+      rest_tick = t.tick;
+    }
+    rest_height = t.p_WB.z();
   }
   figure("max_sink_speed_m_s", sink);
   figure("max_tilt_in_damping_deg", tilt);
   figure("lowest_base_height_m", lowest);
+  figure("base_height_at_trip_m", trip_height);
+  figure("rest_base_height_m", rest_height);
+  if (rest_tick) figure("time_to_rest_s", static_cast<double>(*rest_tick - trip_tick) * period_s);
   if (sink > o.max_sink_speed_m_s) fail("the base sank at " + std::to_string(sink) + " m/s in damping");
   if (tilt > o.max_tilt_deg) fail("the base tilted by " + std::to_string(tilt) + " deg in damping");
   if (!reactivated) fail("the bridge was not activated again after the trip");
 
-  // The status window around the activation is 1 / status rate: start the torque window one
-  // status period before the first active status, inside damping.
-  const std::uint64_t status_period = r.status.size() > 1 ? r.status[1].tick - r.status[0].tick : 1;
-  const std::uint64_t from = *reactivated > status_period ? *reactivated - status_period : 0;
-  const double recovery_step = torque_step(from, ~0ULL);
-  figure("crawl_max_torque_step_Nm", torque_step(0, last_command_tick));
-  figure("recovery_max_torque_step_Nm", recovery_step);
-  if (recovery_step > o.max_torque_step_Nm) {
-    fail("a joint torque stepped by " + std::to_string(recovery_step) + " N m after the re-activation");
+  const TorqueStep recovery = torque_step(damped_until, ~0ULL);
+  figure("crawl_max_torque_step_Nm", torque_step(0, last_command_tick).step_Nm);
+  figure("recovery_max_torque_step_Nm", recovery.step_Nm);
+  figure("recovery_max_torque_step_ticks_after_activation_status",
+         static_cast<double>(recovery.tick) - static_cast<double>(*reactivated));
+  figure("recovery_max_torque_step_joint", recovery.joint);
+  if (recovery.step_Nm > o.max_torque_step_Nm) {
+    fail("a joint torque stepped by " + std::to_string(recovery.step_Nm) + " N m after the re-activation");
   }
-  double crawl_height = 0.0;
+  // Standing: the CoM at the planner's standing height above the mean height of the foot centres
+  // (ground truth), the quantity stand.com_height_m sets. The base height itself follows the
+  // footholds, which the crawl moves up and down the walls.
+  const auto standing_height = [](const GroundTruth& t) {
+    double feet_z = 0.0;
+    for (const auto& p : t.p_WF) feet_z += p.z() / static_cast<double>(kNumLegs);
+    return t.p_WC.z() - feet_z;
+  };
+  const GroundTruth* stood = nullptr;  // when the crawl began, after the first stand-up
   for (const GroundTruth& t : r.truth) {
-    if (t.tick <= last_command_tick) crawl_height = t.p_WB.z();
+    if (r.crawl_start_tick && t.tick <= *r.crawl_start_tick) stood = &t;
   }
   const GroundTruth& last = r.truth.back();
-  figure("crawl_base_height_m", crawl_height);
   figure("final_base_height_m", last.p_WB.z());
+  if (stood != nullptr) figure("first_stand_com_above_feet_m", standing_height(*stood));
+  figure("final_com_above_feet_m", standing_height(last));
   figure("final_tilt_deg", tilt_deg(last.q_WB));
-  if (std::abs(last.p_WB.z() - crawl_height) > o.stand_tolerance_m) {
-    fail("the robot did not stand again: base at " + std::to_string(last.p_WB.z()) + " m");
+  if (std::abs(standing_height(last) - o.stand_height_m) > o.stand_tolerance_m) {
+    fail("the robot did not stand again: CoM " + std::to_string(standing_height(last)) + " m above the feet, not " +
+         std::to_string(o.stand_height_m) + " m");
   }
   std::printf("PASS: every sample valid; damping %llu ticks after the last command; back to standing\n",
               static_cast<unsigned long long>(latency));

@@ -104,7 +104,8 @@ stand() {
 cpu_s() { awk -v hz="$(getconf CLK_TCK)" '{ print ($14 + $15) / hz }' "/proc/$1/stat"; }
 
 # The processes of the run. ESTIMATOR=1: the base state from groove-estimator (else ground truth).
-start_recorder() { start recorder "$BIN/groove-topic" record -o run.mcap --all; }
+# The recorder does not overwrite a recording: the one a previous run left in this folder goes.
+start_recorder() { rm -f run.mcap; start recorder "$BIN/groove-topic" record -o run.mcap --all; }
 start_estimator() {
   start estimator "$BIN/groove-estimator" --config "$CONFIG/estimator.yaml" --set estimator.input_timeout_s="$INPUT_TIMEOUT_S"
 }

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # One cell of the kill matrix: during the V-groove crawl (lockstep, base state from the
-# estimator), SIGKILL VICTIM (estimator, planner or wbc). The bridge's watchdog must send the
-# joints to damping and the robot lower itself; VICTIM is restarted, groove-mode activate and
-# stand follow, and the robot must stand again. fault_check judges the recording (damping latency,
-# sink speed, torque step after the re-activation, no invalid sample); the logs must hold no NaN.
+# estimator), SIGKILL VICTIM (estimator, planner or wbc). The bridge's watchdog must trip to
+# damping and the safety layer lower the robot and hold it (hal/hyq/safety.yaml); VICTIM is
+# restarted, groove-mode stand and activate follow, and the robot must stand again. fault_check
+# judges the recording (damping latency, sink speed and tilt while lowered, torque step after the
+# re-activation, standing again, no invalid sample); the logs must hold no NaN.
 # usage: run_kill.sh BIN TESTS CONFIG DOMAIN VICTIM MAX_SINK_M_S MAX_TORQUE_STEP_NM
 BIN=$1 TESTS=$2 CONFIG=$3 DOMAIN=$4 victim=$5 max_sink=$6 max_step=$7
 source "$(dirname "$0")/lib.sh"
@@ -27,6 +28,9 @@ await_status() {  # await_status MODE: hal/status shows the bridge in MODE
   fail "the bridge never reported $1"
 }
 
+# The planner's standing height: the CoM above the mean foot-centre height.
+stand_height() { grep -E "^ +com_height_m:" "$CONFIG/planner.yaml" | head -1 | sed -E 's/^[^:]+: *([0-9.]+).*/\1/'; }
+
 start_crawl
 sleep 3   # wall: a few steps of crawl
 kill_hard "$victim"
@@ -42,14 +46,17 @@ case $victim in
 esac
 await "DDS participant" "$victim" 30
 sleep 3   # wall: discovery of the restarted process by the others
-activate "recovery after $victim was killed"
+# Stand first: the planner holds it while the bridge is not active and starts the stand-up at the
+# activation, so the controller takes over the lowered robot with a plan (an idle planner's
+# reference is joint damping, under which the lowered robot would collapse).
 stand
+activate "recovery after $victim was killed"
 await "-> stand \(" planner 60
 sleep 2   # wall: some ticks of standing
 stop_one bridge
 for name in estimator planner wbc recorder; do [ -n "${pid_of[$name]:-}" ] && stop_one $name; done
 grep -iw "nan" ./*.log | grep -v "fault injection on" && fail "a log mentions NaN"
 "$TESTS/fault_check" run.mcap --watchdog-ticks "$(watchdog_ticks)" --expect damping \
-  --max-sink-speed "$max_sink" --max-torque-step "$max_step" --stand-tolerance-m 0.03 | tee check.txt
+  --max-sink-speed "$max_sink" --max-torque-step "$max_step" --stand-height-m "$(stand_height)" --stand-tolerance-m 0.02 | tee check.txt
 grep -q "^PASS" check.txt || fail "fault_check"
 echo "PASS: $victim killed: damping, lowered, restarted, standing again"

@@ -1,5 +1,6 @@
 // SafetyLayer: every mode transition, command validation, torque resolution and clamping, the
-// watchdog to the tick, soft limits, and the allocation-free tick.
+// watchdog to the tick, soft limits, the controlled lowering and its fallbacks, the activation
+// blend, and the allocation-free tick.
 #include "groove/driver/safety_layer.hpp"
 
 #include <array>
@@ -23,6 +24,9 @@ constexpr double kDamping = 8.0;
 constexpr double kMargin = 0.05;
 constexpr double kSoftK = 400.0;
 constexpr double kSoftD = 4.0;
+constexpr double kPeriod = 0.001;
+constexpr std::uint32_t kLoweringTicks = 100;
+constexpr double kReadingMargin = 0.1;
 
 // HyQ's URDF limits (shared/reference/hyq/FACTS.md §3.2) with test gains.
 SafetyConfig hyq_config() {
@@ -48,6 +52,22 @@ SafetyConfig hyq_config() {
   c.kd_max_Nm_s_rad = 40.0;
   c.damping_Nm_s_rad = kDamping;
   c.watchdog_ticks = kWatchdogTicks;
+  c.period_s = kPeriod;
+  // The fold of hal/hyq/safety.yaml (knees flexed by 0.6 rad, hips by half of that the other way),
+  // with a small HAA fold and gains different per joint, so that a mixed-up index shows.
+  for (Leg leg : kLegs) {
+    const double sign = is_front(leg) ? 1.0 : -1.0;
+    c.lowering_fold_rad[joint_index(leg, LegJoint::HAA)] = -0.02;
+    c.lowering_fold_rad[joint_index(leg, LegJoint::HFE)] = 0.3 * sign;
+    c.lowering_fold_rad[joint_index(leg, LegJoint::KFE)] = -0.6 * sign;
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    c.lowering_kp_Nm_rad[j] = 500.0 + 10.0 * j;
+    c.lowering_kd_Nm_s_rad[j] = 12.0 + 0.5 * j;
+  }
+  c.lowering_ticks = kLoweringTicks;
+  c.reading_margin_rad = kReadingMargin;
+  c.activation_blend_ticks = 1;  // the command at once; the blend has its own tests
   return c;
 }
 
@@ -91,6 +111,34 @@ JointVector expected_pd_torque(const JointCommand& c, const HalState& s) {
 }
 
 JointVector damping_torque(const HalState& s) { return -kDamping * s.qd_rad_s; }
+
+// The lowering's target of a joint that starts at q0: the fold, kept out of the soft bands.
+double lowered_target(int joint, double q0) {
+  const SafetyConfig c = hyq_config();
+  return std::clamp(q0 + c.lowering_fold_rad[joint], c.q_min_rad[joint] + kMargin, c.q_max_rad[joint] - kMargin);
+}
+
+// The lowering's law joint by joint (header comment), for a state outside every soft band: k0,
+// q0 and tau0 are the tick it started, the joints then and the torque written the tick before.
+JointVector expected_lowering_torque(std::uint64_t k0, const JointVector& q0, const JointVector& tau0,
+                                     const HalState& s) {
+  const SafetyConfig c = hyq_config();
+  const double progress = static_cast<double>(s.tick - k0) / c.lowering_ticks;
+  JointVector tau;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double kp = c.lowering_kp_Nm_rad[j];
+    const double kd = c.lowering_kd_Nm_s_rad[j];
+    const double target = lowered_target(j, q0[j]);
+    if (progress < 1.0) {
+      const double q_ref = q0[j] + (target - q0[j]) * progress;
+      const double qd_ref = (target - q0[j]) / (c.lowering_ticks * c.period_s);
+      tau[j] = tau0[j] + kp * (q_ref - s.q_rad[j]) + kd * (qd_ref - s.qd_rad_s[j]);
+    } else {
+      tau[j] = tau0[j] + kp * (target - s.q_rad[j]) - kd * s.qd_rad_s[j];
+    }
+  }
+  return tau;
+}
 
 // Drives the layer tick by tick like the bridge does.
 class SafetyLayerTest : public ::testing::Test {
@@ -167,16 +215,49 @@ TEST(SafetyConfig, RejectsEachBadFieldByName) {
   c = hyq_config();
   c.watchdog_ticks = 0;
   expect_rejected(c, "watchdog_ticks");
+  c = hyq_config();
+  c.period_s = 0.0;
+  expect_rejected(c, "period_s");
+  c = hyq_config();
+  c.lowering_ticks = 0;
+  expect_rejected(c, "lowering_ticks");
+  c = hyq_config();
+  c.reading_margin_rad = -0.1;
+  expect_rejected(c, "reading_margin_rad");
+  c = hyq_config();
+  c.activation_blend_ticks = 0;
+  expect_rejected(c, "activation_blend_ticks");
+  c = hyq_config();
+  c.lowering_kp_Nm_rad[5] = 0.0;
+  expect_rejected(c, "lowering_kp_Nm_rad[5] (RF KFE)");
+  c = hyq_config();
+  c.lowering_kp_Nm_rad[3] = c.kp_max_Nm_rad + 1.0;
+  expect_rejected(c, "lowering_kp_Nm_rad[3] (RF HAA)");
+  c = hyq_config();
+  c.lowering_kd_Nm_s_rad[10] = c.kd_max_Nm_s_rad * 2.0;
+  expect_rejected(c, "lowering_kd_Nm_s_rad[10] (RH HFE)");
+  c = hyq_config();
+  c.lowering_fold_rad[2] = kNaN;
+  expect_rejected(c, "lowering_fold_rad[2] (LF KFE)");
+  c = hyq_config();
+  c.lowering_fold_rad[8] = 2.5;  // the LH knee's range is 2.09 rad
+  expect_rejected(c, "lowering_fold_rad[8] (LH KFE)");
   EXPECT_THROW(SafetyLayer{SafetyConfig{}}, std::invalid_argument);
 }
 
-TEST(SafetyConfig, WatchdogTicksFromSeconds) {
-  EXPECT_EQ(watchdog_ticks_for(0.005, 0.001), 5u);
-  EXPECT_EQ(watchdog_ticks_for(0.0049, 0.001), 5u);
-  EXPECT_EQ(watchdog_ticks_for(0.02, 1.0 / 800.0), 16u);
-  EXPECT_THROW(watchdog_ticks_for(0.0004, 0.001), std::invalid_argument);
-  EXPECT_THROW(watchdog_ticks_for(0.01, 0.0), std::invalid_argument);
-  EXPECT_THROW(watchdog_ticks_for(kNaN, 0.001), std::invalid_argument);
+TEST(SafetyConfig, TicksFromSeconds) {
+  EXPECT_EQ(ticks_for("watchdog", 0.005, 0.001), 5u);
+  EXPECT_EQ(ticks_for("watchdog", 0.0049, 0.001), 5u);
+  EXPECT_EQ(ticks_for("watchdog", 0.02, 1.0 / 800.0), 16u);
+  EXPECT_EQ(ticks_for("lowering", 1.5, 0.001), 1500u);
+  EXPECT_THROW(ticks_for("watchdog", 0.01, 0.0), std::invalid_argument);
+  EXPECT_THROW(ticks_for("watchdog", kNaN, 0.001), std::invalid_argument);
+  try {
+    ticks_for("safety.activation_blend_s", 0.0004, 0.001);
+    FAIL() << "less than one tick must be rejected";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("safety.activation_blend_s 0.000400 s"), std::string::npos) << e.what();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -227,11 +308,15 @@ TEST_F(SafetyLayerTest, ActiveResolvesTheJointPdLaw) {
 
 TEST_F(SafetyLayerTest, DampingRequestLatchesUntilActivate) {
   activate_at(0);
+  const JointVector held = layer_.output().torque.tau_Nm;
   const JointCommand cmd1 = pd_command(1);
   EXPECT_EQ(tick(1, &cmd1, {ModeRequest::kDamping}).status.mode, HalMode::kDamping);
-  expect_torque(layer_.output(), damping_torque(state_));
+  EXPECT_EQ(layer_.output().safe_torque, SafeTorque::kLowering);
+  const JointVector q0 = state_.q_rad;
+  expect_torque(layer_.output(), expected_lowering_torque(1, q0, held, state_));
   const JointCommand cmd2 = pd_command(2);
   EXPECT_FALSE(tick(2, &cmd2).command_applied) << "fresh commands do not leave damping";
+  expect_torque(layer_.output(), expected_lowering_torque(1, q0, held, state_));
   EXPECT_EQ(layer_.mode(), HalMode::kDamping);
   const SafetyOutput& out = tick(3, nullptr, {ModeRequest::kActivate});
   EXPECT_EQ(out.status.mode, HalMode::kActive);
@@ -441,11 +526,13 @@ TEST_F(SafetyLayerTest, WatchdogTripsExactlyOneTickAfterItsLimit) {
     ASSERT_TRUE(out.command_applied) << "tick " << k;
     expect_torque(out, expected_pd_torque(cmd, state_));
   }
+  const JointVector held = layer_.output().torque.tau_Nm;
   const SafetyOutput& tripped = tick(11 + kWatchdogTicks);
   EXPECT_EQ(tripped.status.mode, HalMode::kDamping);
   EXPECT_EQ(tripped.status.watchdog_trips, 1u);
   EXPECT_FALSE(tripped.command_applied);
-  expect_torque(tripped, damping_torque(state_));
+  EXPECT_EQ(tripped.safe_torque, SafeTorque::kLowering);
+  expect_torque(tripped, expected_lowering_torque(11 + kWatchdogTicks, state_.q_rad, held, state_));
 
   // Latched: a fresh command does not bring the controller back, a request does.
   const JointCommand fresh = pd_command(12 + kWatchdogTicks);
@@ -558,6 +645,342 @@ TEST_F(SafetyLayerTest, SoftLimitsActInDampingMode) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Controlled lowering
+
+// The targets the lowering of a robot standing at `q0` ends at.
+JointVector lowered_targets(const JointVector& q0) {
+  JointVector target;
+  for (int j = 0; j < kNumJoints; ++j) target[j] = lowered_target(j, q0[j]);
+  return target;
+}
+
+// A robot that follows the lowering's reference exactly (q = q_ref, q̇ = q̇_ref) needs no PD
+// correction: it gets exactly the torque that held it at the trip, while folding and once
+// folded — the layer keeps the controller's forces and only moves the posture.
+TEST_F(SafetyLayerTest, ARobotOnTheReferenceGetsExactlyTheTorqueThatHeldIt) {
+  activate_at(0);
+  const JointCommand cmd = pd_command(1);
+  tick(1, &cmd);
+  const JointVector held = layer_.output().torque.tau_Nm;
+  ASSERT_GT(held.cwiseAbs().maxCoeff(), 10.0);
+  const std::uint64_t k0 = 2;
+  const JointVector q0 = standing(k0).q_rad;
+  const JointVector target = lowered_targets(q0);
+  const JointVector qd_ref = (target - q0) / (kLoweringTicks * kPeriod);
+  for (std::uint64_t n = 0; n <= kLoweringTicks + 20; ++n) {
+    const bool moving = n < kLoweringTicks;
+    HalState s = standing(k0 + n);
+    const double progress = moving ? static_cast<double>(n) / kLoweringTicks : 1.0;
+    s.q_rad = q0 + progress * (target - q0);
+    s.qd_rad_s = moving ? qd_ref : JointVector::Zero();
+    const SafetyOutput& out = tick_state(s, nullptr, n == 0 ? std::initializer_list<ModeRequest>{ModeRequest::kDamping}
+                                                             : std::initializer_list<ModeRequest>{});
+    ASSERT_EQ(out.status.mode, HalMode::kDamping);
+    EXPECT_EQ(out.safe_torque, moving ? SafeTorque::kLowering : SafeTorque::kHolding) << "tick " << n;
+    EXPECT_FALSE(out.in_soft_band.any()) << "the lowered posture is outside every soft band";
+    for (int j = 0; j < kNumJoints; ++j) ASSERT_NEAR(out.torque.tau_Nm[j], held[j], 1e-9) << "tick " << n << " joint " << j;
+  }
+}
+
+// The fold is relative to the trip's joints, and a target beyond a soft band's edge stops at it.
+TEST_F(SafetyLayerTest, TheTargetsAreTheTripsJointsFoldedAndKeptOutOfTheSoftBands) {
+  const SafetyConfig cfg = hyq_config();
+  HalState s = standing(0);
+  s.qd_rad_s.setZero();
+  const int lf_kfe = joint_index(Leg::LF, LegJoint::KFE);
+  const int rh_kfe = joint_index(Leg::RH, LegJoint::KFE);
+  s.q_rad[lf_kfe] = cfg.q_min_rad[lf_kfe] + 0.3;  // folding 0.6 rad more would pass the band's edge
+  const JointVector q0 = s.q_rad;
+  tick_state(s, nullptr, {ModeRequest::kDamping});  // the layer's first tick: nothing held the robot
+  // The ramp done: LF's knee still at q0, RH's 0.1 rad short of its fold, the rest on target.
+  s.tick = kLoweringTicks;
+  s.q_rad = q0 + cfg.lowering_fold_rad;
+  s.q_rad[lf_kfe] = q0[lf_kfe];
+  s.q_rad[rh_kfe] -= 0.1;
+  const SafetyOutput& out = tick_state(s);
+  ASSERT_EQ(out.safe_torque, SafeTorque::kHolding);
+  const JointVector& kp = cfg.lowering_kp_Nm_rad;
+  JointVector expected = JointVector::Zero();
+  expected[lf_kfe] = kp[lf_kfe] * (cfg.q_min_rad[lf_kfe] + kMargin - q0[lf_kfe]);
+  expected[rh_kfe] = kp[rh_kfe] * 0.1;
+  expect_torque(out, expected);
+}
+
+// At the trip the targets start from the joints as read, so the torque continues from the one
+// that held the robot: only the damping of the motion towards the lowered posture is added.
+TEST_F(SafetyLayerTest, TheLoweringTorqueIsContinuousAtTheTrip) {
+  const SafetyConfig cfg = hyq_config();
+  activate_at(0);
+  const JointCommand cmd = pd_command(0);
+  HalState still = standing(1);
+  still.qd_rad_s.setZero();
+  for (std::uint64_t k = 1; k <= kWatchdogTicks; ++k) {
+    still.tick = k;
+    tick_state(still, k == 1 ? &cmd : nullptr);
+  }
+  const JointVector before = layer_.output().torque.tau_Nm;
+  still.tick = kWatchdogTicks + 1;
+  const SafetyOutput& tripped = tick_state(still);
+  ASSERT_EQ(tripped.status.watchdog_trips, 1u);
+  const JointVector step = tripped.torque.tau_Nm - before;
+  const JointVector target = lowered_targets(still.q_rad);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double qd_ref = (target[j] - still.q_rad[j]) / (kLoweringTicks * kPeriod);
+    EXPECT_NEAR(step[j], cfg.lowering_kd_Nm_s_rad[j] * qd_ref, 1e-9) << "joint " << j;
+  }
+}
+
+// Each joint as a rigid link of inertia I under a load torque (gravity through the leg) that
+// grows as the joint folds (the knee's lever arm grows), integrated tick by tick with the layer
+// in the loop (zero-order hold, as a driver applies the torque): held by the controller, the
+// command stops, the watchdog trips and the layer lowers over 1.5 s. The joints must follow the
+// ramp without dropping, the torque must not step by more than the damping of the ramp speed at
+// the trip, and they must come to rest where the joint PD carries what the held torque does not:
+// target + (load(target) − load(q0)) / kp. Speeds are compared with each joint's ramp speed
+// (target − q0) / T: the PD's response to the start of the ramp overshoots it by ~30 % at this
+// damping ratio (ζ ≈ 0.4); joint damping alone, the previous law, lets the joints fall at
+// load / D = 2-5 rad/s, 5-25 times the ramp speed.
+TEST(SafetyLayerPhysics, ALoadedJointIsLoweredAtTheRampSpeedAndRestsWhereThePdCarriesTheExtraLoad) {
+  SafetyConfig cfg = hyq_config();
+  cfg.lowering_ticks = 1500;
+  SafetyLayer layer(cfg);
+  constexpr double kInertia = 0.5;       // kg m², a leg loaded by part of the trunk
+  constexpr double kLoadGrowth = 20.0;   // N m/rad: more load the more the joint folds
+  JointVector load0_Nm;
+  for (int j = 0; j < kNumJoints; ++j) load0_Nm[j] = (j % 3 == 2 ? 40.0 : -15.0) * (j < 6 ? 1.0 : -1.0);
+  HalState s = standing(0);
+  s.qd_rad_s.setZero();
+  const JointVector q_stand = s.q_rad;
+  const auto load = [&](const JointVector& q) -> JointVector {
+    return load0_Nm.array() + kLoadGrowth * (q - q_stand).array().abs() * load0_Nm.array().sign();
+  };
+  // The controller holds the standing pose: τ = −load + a stiff PD.
+  JointCommand hold;
+  hold.tau_ff_Nm = -load0_Nm;
+  hold.q_des_rad = q_stand;
+  hold.kp_Nm_rad.setConstant(800.0);
+  hold.kd_Nm_s_rad.setConstant(20.0);
+  const std::array<ModeRequest, 1> activate{ModeRequest::kActivate};
+  const std::uint64_t last_command = 200;
+  const std::uint64_t trip = last_command + kWatchdogTicks + 1;
+  const JointVector target = lowered_targets(q_stand);
+  const JointVector ramp_speed = (target - q_stand) / (cfg.lowering_ticks * kPeriod);
+  const double velocity_step_Nm = (cfg.lowering_kd_Nm_s_rad.array() * ramp_speed.array()).abs().maxCoeff();
+  double peak_speed = 0.0, largest_step = 0.0;
+  JointVector previous_tau = JointVector::Zero();
+  for (std::uint64_t k = 0; k < trip + cfg.lowering_ticks + 1500; ++k) {
+    s.tick = k;
+    hold.tick = k;
+    SafetyInputs in;
+    if (k <= last_command) in.command = &hold;
+    if (k == 0) in.mode_requests = activate;
+    const SafetyOutput& out = layer.step(s, in);
+    if (k >= trip) largest_step = std::max(largest_step, (out.torque.tau_Nm - previous_tau).cwiseAbs().maxCoeff());
+    previous_tau = out.torque.tau_Nm;
+    s.qd_rad_s += kPeriod / kInertia * (out.torque.tau_Nm + load(s.q_rad));
+    s.q_rad += kPeriod * s.qd_rad_s;
+    if (k >= trip) peak_speed = std::max(peak_speed, (s.qd_rad_s.array() / ramp_speed.array()).maxCoeff());
+  }
+  EXPECT_EQ(layer.mode(), HalMode::kDamping);
+  EXPECT_EQ(layer.output().safe_torque, SafeTorque::kHolding);
+  EXPECT_LT(peak_speed, 1.5) << "fastest joint speed / its ramp speed: no drop";
+  EXPECT_LT(largest_step, velocity_step_Nm + 0.5) << "the trip adds the ramp's damping term, then the torque is smooth";
+  const JointVector extra_load = load(target) - load0_Nm;
+  for (int j = 0; j < kNumJoints; ++j) {
+    // The rest q = target + e solves kp (target − q) + load(q) − load0 = 0, where moving on by e
+    // changes the load by kLoadGrowth e in the load's direction if e continues the fold.
+    const double same_way = (load0_Nm[j] > 0.0) == (target[j] > q_stand[j]) ? 1.0 : -1.0;
+    const double rest = target[j] + extra_load[j] / (cfg.lowering_kp_Nm_rad[j] - same_way * kLoadGrowth);
+    EXPECT_NEAR(s.q_rad[j], rest, 1e-5) << "joint " << j;
+    EXPECT_NEAR(s.qd_rad_s[j], 0.0, 1e-4) << "joint " << j;
+  }
+}
+
+TEST_F(SafetyLayerTest, TheLoweredPostureIsHeldUntilAModeRequest) {
+  const SafetyConfig cfg = hyq_config();
+  tick(0, nullptr, {ModeRequest::kDamping});
+  ASSERT_EQ(layer_.mode(), HalMode::kDamping) << "a damping request lowers from idle too";
+  const JointVector target = lowered_targets(standing(0).q_rad);
+  HalState s = standing(kLoweringTicks + 50);
+  s.q_rad = target;
+  s.q_rad[4] -= 0.1;  // RF HFE pushed open by 0.1 rad
+  s.qd_rad_s.setZero();
+  s.qd_rad_s[7] = 0.5;
+  const JointCommand fresh = pd_command(s.tick);
+  const SafetyOutput& out = tick_state(s, &fresh);
+  EXPECT_EQ(out.safe_torque, SafeTorque::kHolding);
+  EXPECT_FALSE(out.command_applied);
+  JointVector expected = JointVector::Zero();  // the layer's first tick: nothing held the robot
+  expected[4] = cfg.lowering_kp_Nm_rad[4] * 0.1;
+  expected[7] = -cfg.lowering_kd_Nm_s_rad[7] * 0.5;
+  expect_torque(out, expected);
+  EXPECT_EQ(tick(kLoweringTicks + 51, nullptr, {ModeRequest::kDamping}).safe_torque, SafeTorque::kHolding)
+      << "a second damping request does not restart the lowering";
+  EXPECT_EQ(tick(kLoweringTicks + 52, nullptr, {ModeRequest::kReset}).status.mode, HalMode::kIdle);
+  expect_torque(layer_.output(), damping_torque(state_));
+}
+
+// A joint read beyond its hard limit by more than the margin is not where the joint can be: the
+// PD would push on a wrong error, so the layer damps only, without stiffness, for the rest of that
+// damping episode — and lowers again in the next one.
+TEST_F(SafetyLayerTest, AnOutOfRangeReadingFallsBackToPureDamping) {
+  const SafetyConfig cfg = hyq_config();
+  activate_at(0);
+  tick(1, nullptr, {ModeRequest::kDamping});
+  ASSERT_EQ(layer_.output().safe_torque, SafeTorque::kLowering);
+  HalState s = standing(2);
+  s.q_rad[5] = cfg.q_max_rad[5] + kReadingMargin * 0.9;  // in its soft band, past the limit: plausible
+  EXPECT_EQ(tick_state(s).safe_torque, SafeTorque::kLowering);
+  s = standing(3);
+  s.q_rad[5] = cfg.q_max_rad[5] + kReadingMargin * 1.1;
+  const SafetyOutput& out = tick_state(s);
+  EXPECT_EQ(out.status.mode, HalMode::kDamping);
+  EXPECT_EQ(out.safe_torque, SafeTorque::kPureDamping);
+  expect_torque(out, damping_torque(s));
+  EXPECT_FALSE(out.in_soft_band.any()) << "no soft-limit spring on an untrusted reading";
+  EXPECT_EQ(tick(4).safe_torque, SafeTorque::kPureDamping) << "latched while the readings look fine again";
+  expect_torque(layer_.output(), damping_torque(state_));
+  // Below the lower limit counts the same.
+  EXPECT_EQ(tick(5, nullptr, {ModeRequest::kActivate}).status.mode, HalMode::kActive);
+  tick(6, nullptr, {ModeRequest::kDamping});
+  EXPECT_EQ(layer_.output().safe_torque, SafeTorque::kLowering) << "a new damping episode lowers again";
+  s = standing(7);
+  s.q_rad[0] = cfg.q_min_rad[0] - kReadingMargin * 1.5;
+  EXPECT_EQ(tick_state(s).safe_torque, SafeTorque::kPureDamping);
+}
+
+// A NaN reading is a fault whatever the mode: zero torque, never the lowering's stiffness on a
+// position that does not exist.
+TEST_F(SafetyLayerTest, ANaNReadingDuringTheLoweringGivesNoStiffness) {
+  activate_at(0);
+  tick(1, nullptr, {ModeRequest::kDamping});
+  HalState s = standing(2);
+  s.q_rad[4] = kNaN;
+  const SafetyOutput& out = tick_state(s);
+  EXPECT_EQ(out.status.mode, HalMode::kFault);
+  EXPECT_EQ(out.safe_torque, SafeTorque::kZero);
+  EXPECT_TRUE(out.torque.tau_Nm.isZero(0.0));
+}
+
+TEST_F(SafetyLayerTest, EStopDuringTheLoweringIsPureDamping) {
+  activate_at(0);
+  tick(1, nullptr, {ModeRequest::kDamping});
+  const SafetyOutput& out = tick(2, nullptr, {ModeRequest::kEStop});
+  EXPECT_EQ(out.status.mode, HalMode::kEStop);
+  EXPECT_EQ(out.safe_torque, SafeTorque::kPureDamping);
+  expect_torque(out, damping_torque(state_));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Activation blend
+
+class SafetyLayerBlendTest : public SafetyLayerTest {
+ protected:
+  static constexpr std::uint32_t kBlendTicks = 20;
+  static SafetyConfig blend_config() {
+    SafetyConfig c = hyq_config();
+    c.activation_blend_ticks = kBlendTicks;
+    return c;
+  }
+  SafetyLayerBlendTest() { layer_ = SafetyLayer(blend_config()); }
+
+  // Lowers from standing(0) and returns a state at the end of the ramp, `sag` off the targets.
+  HalState lowered(const JointVector& sag) {
+    tick(0, nullptr, {ModeRequest::kDamping});
+    HalState s = standing(kLoweringTicks + 10);
+    s.q_rad = lowered_targets(standing(0).q_rad) + sag;
+    s.qd_rad_s.setZero();
+    return s;
+  }
+};
+
+// Activated from the held lowered posture: the hold keeps running and the command takes over
+// linearly, so each tick's torque moves by a 1/kBlendTicks share of the difference, and from the
+// last blend tick on the command alone is applied.
+TEST_F(SafetyLayerBlendTest, ActivationBlendsLinearlyFromTheHoldToTheCommand) {
+  JointVector sag = JointVector::Zero();
+  sag[1] = -0.05;  // sagged under the load: the hold pushes back
+  HalState s = lowered(sag);
+  const JointVector hold = tick_state(s).torque.tau_Nm;
+  ASSERT_EQ(layer_.output().safe_torque, SafeTorque::kHolding);
+  ASSERT_GT(hold.cwiseAbs().maxCoeff(), 10.0);
+  JointVector previous = hold;
+  JointVector commanded;
+  for (std::uint32_t n = 1; n <= kBlendTicks + 5; ++n) {
+    s.tick = kLoweringTicks + 10 + n;
+    JointCommand cmd = pd_command(s.tick);
+    cmd.q_des_rad = s.q_rad;
+    cmd.tau_ff_Nm.setConstant(60.0);  // far from the hold: a big hand-over
+    const std::initializer_list<ModeRequest> activate{ModeRequest::kActivate};
+    const SafetyOutput& out = tick_state(s, &cmd, n == 1 ? activate : std::initializer_list<ModeRequest>{});
+    ASSERT_EQ(out.status.mode, HalMode::kActive);
+    ASSERT_TRUE(out.command_applied);
+    EXPECT_EQ(out.safe_torque, SafeTorque::kHolding);
+    const double w = std::min(1.0, static_cast<double>(n) / kBlendTicks);
+    EXPECT_DOUBLE_EQ(out.command_weight, w);
+    commanded = expected_pd_torque(cmd, s);
+    for (int j = 0; j < kNumJoints; ++j) {
+      ASSERT_NEAR(out.torque.tau_Nm[j], (1.0 - w) * hold[j] + w * commanded[j], 1e-9) << "tick " << n;
+    }
+    // Continuous: the command here changes only with its tick, so a step is the blend's share.
+    const double step = (out.torque.tau_Nm - previous).cwiseAbs().maxCoeff();
+    if (n <= kBlendTicks) {
+      EXPECT_LE(step, (commanded - hold).cwiseAbs().maxCoeff() / kBlendTicks + 0.5) << "tick " << n;
+    }
+    previous = out.torque.tau_Nm;
+  }
+  expect_torque(layer_.output(), commanded);
+}
+
+// Until the first command of the activation is in force the lowering keeps holding (not joint
+// damping, which would drop the robot), and the blend counts from that command.
+TEST_F(SafetyLayerBlendTest, TheBlendStartsWithTheFirstCommandAndTheHoldBridgesTheWait) {
+  const SafetyConfig cfg = blend_config();
+  JointVector sag = JointVector::Zero();
+  sag[2] = -0.04;
+  HalState s = lowered(sag);
+  const SafetyOutput& waiting = tick_state(s, nullptr, {ModeRequest::kActivate});
+  EXPECT_EQ(waiting.status.mode, HalMode::kActive);
+  EXPECT_FALSE(waiting.command_applied);
+  EXPECT_EQ(waiting.safe_torque, SafeTorque::kHolding);
+  EXPECT_NEAR(waiting.torque.tau_Nm[2], cfg.lowering_kp_Nm_rad[2] * 0.04, 1e-9);
+  s.tick += 3;
+  const JointCommand cmd = pd_command(s.tick);
+  const SafetyOutput& first = tick_state(s, &cmd);
+  EXPECT_DOUBLE_EQ(first.command_weight, 1.0 / kBlendTicks);
+}
+
+// From idle (the start) there is no holding torque to hand over from: the command at once.
+TEST_F(SafetyLayerBlendTest, ActivationFromIdleAppliesTheCommandAtOnce) {
+  const JointCommand cmd = pd_command(0);
+  const SafetyOutput& out = tick(0, &cmd, {ModeRequest::kActivate});
+  EXPECT_EQ(out.safe_torque, SafeTorque::kDamping);
+  EXPECT_DOUBLE_EQ(out.command_weight, 1.0);
+  expect_torque(out, expected_pd_torque(cmd, state_));
+}
+
+// A watchdog trip during the blend lowers again, from the torque the blend had reached.
+TEST_F(SafetyLayerBlendTest, AWatchdogTripDuringTheBlendLowersFromTheBlendedTorque) {
+  HalState s = lowered(JointVector::Zero());
+  tick_state(s);
+  const JointCommand cmd = pd_command(s.tick);
+  const std::uint64_t activation = s.tick + 1;
+  for (std::uint64_t k = activation; k <= activation + kWatchdogTicks; ++k) {
+    s.tick = k;
+    tick_state(s, k == activation ? &cmd : nullptr,
+               k == activation ? std::initializer_list<ModeRequest>{ModeRequest::kActivate}
+                               : std::initializer_list<ModeRequest>{});
+  }
+  ASSERT_LT(layer_.output().command_weight, 1.0);
+  const JointVector blended = layer_.output().torque.tau_Nm;
+  s.tick = activation + kWatchdogTicks + 1;
+  const SafetyOutput& tripped = tick_state(s);
+  ASSERT_EQ(tripped.status.mode, HalMode::kDamping);
+  ASSERT_EQ(tripped.status.watchdog_trips, 1u);
+  expect_torque(tripped, expected_lowering_torque(s.tick, s.q_rad, blended, s));
+}
+
+// ---------------------------------------------------------------------------------------------
 // Real-time properties and the bridge loop
 
 TEST_F(SafetyLayerTest, StepDoesNotAllocate) {
@@ -566,6 +989,10 @@ TEST_F(SafetyLayerTest, StepDoesNotAllocate) {
   bad.tau_ff_Nm[0] = kNaN;
   const std::array<ModeRequest, 2> requests{ModeRequest::kReset, ModeRequest::kActivate};
   HalState s = standing(0);
+  SafetyConfig blend_config = hyq_config();
+  blend_config.activation_blend_ticks = 50;
+  SafetyLayer blending(blend_config);
+  const std::array<ModeRequest, 1> damping{ModeRequest::kDamping};
   const groove::testing::AllocationCounter allocations;
   for (std::uint64_t k = 0; k < 2000; ++k) {
     s.tick = k;
@@ -577,8 +1004,11 @@ TEST_F(SafetyLayerTest, StepDoesNotAllocate) {
     if (k % 300 == 0) in.mode_requests = requests;
     in.driver_fault = (k == 1500);
     layer_.step(s, in);
+    if (k % 300 == 150) in.mode_requests = damping;  // lowering and holding, then a blend
+    blending.step(s, in);
   }
   EXPECT_EQ(allocations.count(), 0u);
+  EXPECT_GT(blending.output().status.watchdog_trips, 0u);
   EXPECT_GT(layer_.output().status.watchdog_trips, 0u);
   EXPECT_GT(layer_.output().status.rejected_commands, 0u);
 }

@@ -311,6 +311,39 @@ TEST_F(CrawlPlannerTest, FlatGroundTwoCycles) {
   EXPECT_GT(farthest, kStep);
 }
 
+// Backwards (a negative forward speed): the mirrored leg order, so that the trailing leg of a side
+// (now the front one) steps first, with every stability and smoothness check of the forward crawl.
+TEST_F(CrawlPlannerTest, FlatGroundBackwardsInTheMirroredLegOrder) {
+  const sim::Terrain terrain = flat_ground();
+  Loop loop(model_, spec_, flat_ground(), config(), &terrain);
+  const CrawlConfig& c = loop.planner.config();
+  loop.stand_nominal(c.com_height_m);
+  OperatorCommand back = command(OperatorAction::kCrawl);
+  const double cycle_s = kNumLegs * (c.shift_duration_s + c.swing_duration_s);
+  back.forward_speed_m_s = -kStep / cycle_s;
+  ASSERT_EQ(loop.planner.submit(back), CommandStatus::kAccepted);
+  std::vector<std::size_t> swing_order;
+  loop.after_step = [&] {
+    for (std::size_t i = 0; i < kNumLegs; ++i) {
+      const bool lifted = !loop.reference.stance[i] && (loop.history.empty() || loop.history.back().stance[i]);
+      if (lifted && loop.reference.mode == PlannerMode::kCrawl) swing_order.push_back(i);
+    }
+  };
+  ASSERT_TRUE(loop.run_until([&] { return loop.planner.steps_completed() >= 8; }, 20000))
+      << to_string(loop.planner.halt_reason());
+  EXPECT_TRUE(loop.ik_ok);
+  expect_static_stability_and_smoothness(analyse(loop.history, 1.0 / c.rate_hz), c);
+  const auto at = [](Leg leg) { return static_cast<std::size_t>(index(leg)); };
+  const std::vector<std::size_t> mirrored{at(Leg::LF), at(Leg::LH), at(Leg::RF), at(Leg::RH),
+                                          at(Leg::LF), at(Leg::LH), at(Leg::RF), at(Leg::RH)};
+  EXPECT_EQ(swing_order, mirrored);
+  for (const Leg leg : kLegs) {
+    const auto i = at(leg);
+    EXPECT_NEAR(loop.reference.p_WF[i].x(), (is_front(leg) ? 0.3674 : -0.3674) - 2 * kStep, 1e-6) << kLegNames[i];
+    EXPECT_NEAR(loop.reference.p_WF[i].z(), kFootRadius, 1e-5) << kLegNames[i];
+  }
+}
+
 TEST_F(CrawlPlannerTest, GrooveWithTerrainDescriptionUsesTheWallNormals) {
   const sim::Terrain terrain = vgroove();
   Loop loop(model_, spec_, vgroove(), config(), &terrain);
@@ -375,6 +408,46 @@ TEST_F(CrawlPlannerTest, GrooveWithoutTerrainEstimatesEachWallWithin1Degree) {
     const Eigen::Vector3d edge(0.0, is_left(leg) ? 0.15 : -0.15, 0.0);
     EXPECT_NEAR((loop.reference.p_WF[i] - edge).dot(n), kFootRadius, 1e-5) << kLegNames[i];
   }
+}
+
+// The HAL left active mid-crawl: abandon_plan() (the planner process does that) keeps the walls'
+// planes, so the stand-up that follows gives every foot its wall's normal from its first tick,
+// where reset() would start over from the vertical.
+TEST_F(CrawlPlannerTest, AbandonedPlanKeepsTheWallsForTheNextStandUp) {
+  Loop loop(model_, spec_, vgroove(), config(), nullptr);
+  crawl(loop, 6, kStep);
+  const Eigen::Vector3d left(0.0, -std::sin(50 * kDeg), std::cos(50 * kDeg));
+  const Eigen::Vector3d right(0.0, std::sin(50 * kDeg), std::cos(50 * kDeg));
+  const auto angle_deg = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) / kDeg;
+  };
+  // Abandoned where the robot is (a shift or a swing): feet back on the walls, as the HAL lowers it.
+  loop.planner.abandon_plan();
+  EXPECT_EQ(loop.planner.mode(), PlannerMode::kIdle);
+  ASSERT_EQ(loop.planner.side_plane(true).kind, PlaneFitKind::kPlane);
+  PlannerReference placed = loop.reference;
+  for (const Leg leg : kLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    placed.p_WF[i] = loop.robot.foot_on_terrain(placed.p_WF[i].x(), placed.p_WF[i].y());
+  }
+  placed.mode = PlannerMode::kIdle;
+  ASSERT_TRUE(loop.robot.place(placed));
+  loop.history.clear();
+  ASSERT_EQ(loop.planner.submit(command(OperatorAction::kStand)), CommandStatus::kAccepted);
+  ASSERT_TRUE(loop.run_until([&] { return loop.planner.mode() == PlannerMode::kStand; }, 5000));
+  double worst = 0.0;
+  for (const PlannerReference& r : loop.history) {
+    for (const Leg leg : kLegs) {
+      const auto i = static_cast<std::size_t>(index(leg));
+      worst = std::max(worst, angle_deg(r.n_W[i], is_left(leg) ? left : right));
+    }
+  }
+  EXPECT_LT(worst, 1.0) << "a stand-up normal off its wall";
+  // reset() forgets them: the same stand-up starts from the vertical.
+  loop.planner.reset();
+  loop.planner.submit(command(OperatorAction::kStand));
+  loop.tick();
+  EXPECT_GT(angle_deg(loop.reference.n_W[0], left), 45.0);
 }
 
 TEST_F(CrawlPlannerTest, SlidingStanceFeetGiveTheWallsPlanes) {
@@ -808,6 +881,58 @@ TEST_F(CrawlPlannerTest, StandsUpFromRestAndSitsDownWithTheFeetInPlace) {
   const RunChecks checks = analyse(loop.history, 1.0 / c.rate_hz);
   EXPECT_LT(checks.max_com_acceleration_jump, 30.0 / c.rate_hz);
   EXPECT_LT(checks.max_com_velocity_fd_error, 1e-4);
+}
+
+// The HAL lowered the robot with LH in the air (its controller was lost mid-swing). Standing up
+// must put LH down first, straight down, with the robot held still on the other three feet, and
+// only then rise on four, LH's load ramping in.
+TEST_F(CrawlPlannerTest, StandUpWithAFootInTheAirPutsItDownFirst) {
+  const sim::Terrain terrain = flat_ground();
+  const CrawlConfig c = config();
+  Loop loop(model_, spec_, flat_ground(), c, &terrain);
+  const std::size_t lh = static_cast<std::size_t>(index(Leg::LH));
+  FootPositions feet;
+  for (const Leg leg : kLegs) {
+    feet[static_cast<std::size_t>(index(leg))] =
+        loop.robot.foot_on_terrain(is_front(leg) ? 0.3674 : -0.3674, is_left(leg) ? 0.3233 : -0.3233);
+  }
+  const double lift_m = 0.06;
+  feet[lh].z() += lift_m;
+  // The CoM inside the other three feet's triangle, as the crawl's swing left it.
+  ASSERT_TRUE(loop.robot.stand(Eigen::Vector3d(0.06, -0.06, kFootRadius + 0.45), feet));
+  ASSERT_EQ(loop.planner.submit(command(OperatorAction::kStand)), CommandStatus::kAccepted);
+  loop.tick();
+  ASSERT_EQ(loop.planner.mode(), PlannerMode::kStandUp);
+  const PlannerReference start = loop.reference;
+  EXPECT_FALSE(start.stance[lh]);
+  EXPECT_EQ(stance_count(start), 3);
+  std::uint64_t landed_tick = 0;
+  ASSERT_TRUE(loop.run_until([&] { return loop.reference.stance[lh]; }, 5000)) << "LH never landed";
+  landed_tick = loop.k - 1;
+  for (std::size_t k = 0; k + 1 < loop.history.size(); ++k) {
+    const PlannerReference& r = loop.history[k];
+    EXPECT_TRUE(r.p_WC.isApprox(start.p_WC)) << "the robot moved while a foot was in the air, tick " << k;
+    EXPECT_NEAR((r.p_WF[lh] - feet[lh]).head<2>().norm(), 0.0, 1e-9) << "not straight down";
+    EXPECT_LE(r.v_WF[lh].norm(), c.search_speed_m_s + 1e-9);
+  }
+  // The search speed bounds the time down.
+  EXPECT_LE(static_cast<double>(landed_tick) / c.rate_hz,
+            kMinJerkPeakRate * (lift_m + c.search_depth_m) / c.search_speed_m_s + 0.01);
+  ASSERT_TRUE(loop.run_until([&] { return loop.planner.mode() == PlannerMode::kStand; }, 5000));
+  EXPECT_NEAR(loop.reference.p_WC.z(), kFootRadius + c.com_height_m, 1e-6);
+  EXPECT_NEAR(loop.reference.p_WF[lh].z(), kFootRadius, 2e-3) << "LH on the ground";
+  EXPECT_EQ(stance_count(loop.reference), 4);
+  EXPECT_TRUE(loop.ik_ok);
+  // LH's load ramps in from the touch-down; no stance foot's load jumps.
+  double max_step = 0.0;
+  for (std::size_t k = landed_tick; k + 1 < loop.history.size(); ++k) {
+    for (std::size_t i = 0; i < kNumLegs; ++i) {
+      max_step = std::max(max_step, std::abs(loop.history[k + 1].load_fraction[i] - loop.history[k].load_fraction[i]));
+    }
+  }
+  EXPECT_LE(loop.history[landed_tick].load_fraction[lh], kMinLoadFraction + 1.875 / (c.rate_hz * c.load_duration_s));
+  EXPECT_LE(max_step, 1.875 / (c.rate_hz * c.load_duration_s) + 1e-9);
+  EXPECT_DOUBLE_EQ(loop.reference.load_fraction[lh], 1.0);
 }
 
 // ---- trunk orientation ---------------------------------------------------------------------------

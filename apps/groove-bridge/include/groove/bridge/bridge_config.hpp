@@ -21,8 +21,9 @@
 //   bridge.start                   resting | standing
 //   sim.*                          the simulated plant (see deploy/config/bridge.yaml); each pose
 //                                  sim.poses.* is placed with every foot on the terrain (start_pose.hpp)
-// safety.yaml: safety.* (damping, watchdog timeout, soft limits, gain bounds); torque, position
-// and velocity limits come from the URDF (<limit effort lower upper velocity>).
+// safety.yaml: safety.* (damping, watchdog timeout, soft limits, gain bounds, the controlled
+// lowering and the activation blend); torque, position and velocity limits come from the URDF
+// (<limit effort lower upper velocity>). Durations become ticks at bridge.rate_hz.
 
 #include <optional>
 #include <string>
@@ -49,7 +50,6 @@ struct BridgeConfig {
   double status_rate_hz = 0.0;
   StartPose start = StartPose::kStanding;
   driver::SafetyConfig safety;
-  double watchdog_timeout_s = 0.0;
   sim::SimConfig sim;                 // initial_pose is the one `start` selects
   // The joints of the two poses as placed on sim.terrain (the file's on flat ground).
   JointVector standing_q_rad{JointVector::Zero()};

@@ -14,6 +14,7 @@
 
 #include "groove/driver/safety_layer.hpp"
 #include "groove/types/hal.hpp"
+#include "groove/types/mode_names.hpp"
 
 namespace groove::bridge {
 
@@ -61,7 +62,6 @@ class StatusReporter {
   std::uint32_t periods_ = 0;
 };
 
-const char* to_string(HalMode mode);
 const char* to_string(ModeRequest request);
 
 }  // namespace groove::bridge

@@ -52,7 +52,8 @@
 // usual search), and the robot holds on four feet. On every halt a foot that was being unloaded
 // or loaded gets its full load back along the load ramp, never in one step.
 //
-// Crawl (one step per leg, order LH, LF, RH, RF; one cycle = four steps):
+// Crawl (one step per leg, order LH, LF, RH, RF, or LF, LH, RF, RH when the cycle's step goes
+// backwards; one cycle = four steps):
 //   1. shift: all four feet stance; the CoM moves (minimum-jerk, shift_duration_s) to the point of
 //      the next support triangle (the other three feet) nearest to the gait's progression point
 //      that keeps stability_margin_m from every edge; the base orientation moves to its next
@@ -199,6 +200,11 @@ class CrawlPlanner {
   void configure(const CrawlConfig& config, const sim::Terrain* terrain = nullptr);
   // Back to kIdle with no goal; forgets footholds, the gait and the plane estimates.
   void reset();
+  // Like reset(), but keeps the terrain plane estimates: for a robot that stopped following the
+  // plan (the HAL left active) on terrain that has not changed. A later stand-up keeps a side's
+  // plane while the side's feet are within 2 cm of it (else the base state's frame has changed:
+  // a restarted estimator) and adds them to it, instead of starting over from the contact forces.
+  void abandon_plan();
 
   // A new operator command (see the table above). Allocation-free.
   CommandStatus submit(const OperatorCommand& command);
@@ -241,7 +247,11 @@ class CrawlPlanner {
     double yaw = 0.0;                              // [rad]
   };
 
-  void start_stand_up(double t);
+  // From the measured robot; puts a foot the robot is not standing on down first.
+  void start_stand_up(double t, const BaseState& base);
+  // The stand-up's first part with `leg` in the air: it goes straight down until contact.
+  void start_standup_landing(double t, Leg leg);
+  void advance_standup_landing(double t, const BaseState& base);
   void start_sit_down(double t);
   void start_crawl(double t);
   void start_step(double t);
@@ -256,6 +266,8 @@ class CrawlPlanner {
   // The search part of a swing plan [s].
   double search_duration_s() const;
   bool contact(Leg leg, const BaseState& base) const;
+  // The foot carries part of the robot: a contact force of any direction, or contact probability.
+  bool carries_load(Leg leg, const BaseState& base) const;
   // Plans the swing of `leg` to its target for the gait frame's next pose (pulled back if the
   // leg cannot follow it from base pose p_WB, q_WB); sets swing_ and swing_target_n_W_.
   void plan_swing(Leg leg, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB);
@@ -298,7 +310,8 @@ class CrawlPlanner {
   GaitFrame gait_{};                // at the start of the current cycle
   GaitFrame gait_next_{};           // at its end
   bool gait_initialised_ = false;
-  int cycle_leg_ = 0;               // position in kCrawlOrder of the leg stepping now or next
+  int cycle_leg_ = 0;               // position in the crawl order of the leg stepping now or next
+  bool backward_cycle_ = false;     // this cycle steps backwards: kBackwardCrawlOrder
   Phase phase_ = Phase::kShift;
   Leg swing_leg_ = Leg::LH;
   double swing_t0_ = 0.0;           // lift-off time [s]
@@ -306,6 +319,7 @@ class CrawlPlanner {
   Eigen::Vector3d swing_target_n_W_{Eigen::Vector3d::UnitZ()};
   bool swing_held_ = false;         // halted mid-swing: the swing foot holds held_swing_p_W_
   bool landing_ = false;            // halted mid-swing: the swing foot is on its way down
+  bool standup_landing_ = false;    // kStandUp: the swing foot is put down before the rise
   double halt_t_ = 0.0;             // [s]
   std::array<double, kNumLegs> halt_load_fraction_{};  // each foot's load_fraction at the halt
   std::optional<double> sliding_since_s_;  // start of the estimator's current slip report
@@ -316,7 +330,9 @@ class CrawlPlanner {
   std::uint64_t steps_completed_ = 0;
 };
 
-// The crawl order: LH, LF, RH, RF.
+// The crawl order: LH, LF, RH, RF; on a cycle whose step goes backwards (x < 0 in the gait frame)
+// the mirror image, LF, LH, RF, RH: the trailing leg of a side steps first either way.
 inline constexpr std::array<Leg, kNumLegs> kCrawlOrder{Leg::LH, Leg::LF, Leg::RH, Leg::RF};
+inline constexpr std::array<Leg, kNumLegs> kBackwardCrawlOrder{Leg::LF, Leg::LH, Leg::RF, Leg::RH};
 
 }  // namespace groove::planning

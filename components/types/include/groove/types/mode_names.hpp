@@ -1,6 +1,7 @@
 #pragma once
-// Names of the planner's modes, as logs, reports and summaries print them.
+// Names of the planner's and the HAL's modes, as logs, reports and summaries print them.
 
+#include "groove/types/hal.hpp"
 #include "groove/types/state.hpp"
 
 namespace groove {
@@ -16,6 +17,17 @@ constexpr const char* to_string(PlannerMode mode) {
     case PlannerMode::kHalted: return "halted";
   }
   return "unknown";
+}
+
+constexpr const char* to_string(HalMode mode) {
+  switch (mode) {
+    case HalMode::kIdle: return "idle";
+    case HalMode::kActive: return "active";
+    case HalMode::kDamping: return "damping";
+    case HalMode::kEStop: return "e-stop";
+    case HalMode::kFault: return "fault";
+  }
+  return "?";
 }
 
 }  // namespace groove
