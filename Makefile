@@ -87,6 +87,8 @@ fuzz-ci:
 # 88 bytes) through a 56-byte base when a DataWriter is deleted (inside libfastrtps, seen with a
 # Publisher closing); every other ASan check stays on.
 ASAN_TEST_OPTIONS ?= new_delete_type_mismatch=0
+# Leaks inside OpenSSL under DDS Security with rejected peers: tests/sanitizers/lsan.supp says why.
+LSAN_TEST_OPTIONS ?= suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
 # Left out under ASan, for time: the three 2 m crawls (crawl_flat_2m, crawl_vgroove50_*_2m), each
 # about 300 s of lockstep simulation in the normal build, within 900 s limits that ASan's slowdown
 # would exceed. crawl_lockstep_deterministic still runs the same launch (bridge, wbc, planner,
@@ -97,5 +99,5 @@ test-asan: deps
 	  -DGROOVE_SANITIZE=ON -DGROOVE_BUILD_BENCHMARKS=OFF -DGROOVE_WERROR=OFF > $(ASAN_BUILD_DIR).configure.log 2>&1 \
 	  || { cat $(ASAN_BUILD_DIR).configure.log; exit 1; }
 	@cmake --build $(ASAN_BUILD_DIR) -j $(JOBS)
-	@cd $(ASAN_BUILD_DIR) && ASAN_OPTIONS=$(ASAN_TEST_OPTIONS) UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) \
+	@cd $(ASAN_BUILD_DIR) && ASAN_OPTIONS=$(ASAN_TEST_OPTIONS) LSAN_OPTIONS=$(LSAN_TEST_OPTIONS) UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) \
 	  $(if $(ASAN_CTEST_EXCLUDE),-E '$(ASAN_CTEST_EXCLUDE)')
