@@ -4,8 +4,9 @@
 # (default 30) minutes of simulated time, the robot crawling forward and back along the groove, and
 # what a long run shows:
 #   - deadline misses at 1 kHz (wbc/command more than 1 ms after its hal/state) and the
-#     hal/state -> wbc/command latency p50/p99/p99.9/max, both measured by groove-scenario on its
-#     own receive times (scenario.json);
+#     hal/state -> wbc/command latency p50/p99/p99.9/max, both measured by groove-scenario from
+#     the DDS source timestamps (when the bridge wrote hal/state, when the wbc wrote its answer;
+#     scenario.json);
 #   - the bridge's overruns (ticks whose work did not fit in the period) and watchdog trips;
 #   - every process's RSS (/proc/PID/status VmRSS) every SOAK_RSS_PERIOD_S (10) s, in rss.csv,
 #     and per process at the start (the first sample once the judge reports progress), the end
@@ -22,7 +23,13 @@
 # past SOAK_NEAR_M in a lockstep trial. Backwards the planner steps in the mirrored leg order
 # (components/planning/README.md, "Crawl").
 #
-# usage: deploy/soak.sh [BUILD_DIR]   env: SOAK_MINUTES SOAK_DOMAIN (43) SOAK_FAR_M SOAK_NEAR_M SOAK_RSS_PERIOD_S
+# SOAK_WATCHDOG_S (default: the robot's, hal/hyq/safety.yaml, 0.05 s) replaces the bridge's
+# watchdog timeout for the soak (a copy of the safety file in the soak's folder): on a shared
+# machine a stall of the whole chain longer than the robot's 50 ms trips it, the robot is lowered
+# and the soak is over; with a longer one the soak measures the stalls (latency max, misses)
+# instead of ending at the first.
+#
+# usage: deploy/soak.sh [BUILD_DIR]   env: SOAK_MINUTES SOAK_DOMAIN (43) SOAK_FAR_M SOAK_NEAR_M SOAK_RSS_PERIOD_S SOAK_WATCHDOG_S
 # Exit 0 when the run lasted its time (the judge's time limit) with no watchdog trip; 1 otherwise.
 set -uo pipefail
 build_dir=${1:-build}
@@ -43,6 +50,12 @@ for exe in groove-launch groove-mode groove-estimator groove-planner groove-wbc 
 done
 rm -rf "$out"
 mkdir -p "$out"
+safety_args=()
+if [ -n "${SOAK_WATCHDOG_S:-}" ]; then
+  awk -v w="$SOAK_WATCHDOG_S" 'BEGIN { exit !(w > 0) }' || { echo "soak: SOAK_WATCHDOG_S '$SOAK_WATCHDOG_S' is not a time > 0"; exit 1; }
+  sed -E "s/^( *watchdog_timeout_s:).*/\1 $SOAK_WATCHDOG_S/" "$root/hal/hyq/safety.yaml" > "$out/safety.yaml"
+  safety_args=(--set "robot.safety=$out/safety.yaml")
+fi
 
 # The crawl of the planner's parameter file: step per cycle and the cycle (4 legs x (shift + swing)).
 planner_yaml="$root/deploy/config/planner.yaml"
@@ -54,8 +67,9 @@ limit_s=$(awk -v m="$minutes" 'BEGIN { printf "%.1f", m * 60 }')
 
 echo "soak: $minutes min of the real-time V-groove walk, forward and back between $near_m and $far_m m"
 echo "      (step $step_m m per $cycle_s s cycle; backwards --speed $back_speed m/s); DDS domain $domain; logs in $out/"
+[ -n "${SOAK_WATCHDOG_S:-}" ] && echo "      watchdog timeout $SOAK_WATCHDOG_S s for this soak (the robot's: hal/hyq/safety.yaml)"
 "$bin/groove-launch" "$root/deploy/launch/soak-realtime.yaml" --domain "$domain" --out "$out" \
-  --set scenario.time_limit_s="$limit_s" > "$out/launch.log" 2>&1 &
+  --set scenario.time_limit_s="$limit_s" "${safety_args[@]}" > "$out/launch.log" 2>&1 &
 launch_pid=$!
 trap 'kill -INT $launch_pid 2>/dev/null' INT TERM
 
@@ -126,6 +140,7 @@ python3 - "$out" "$launch_status" "$minutes" "${running_since:-0}" "$turns" <<'E
 import csv, json, os, re, sys
 out, launch_status, minutes, running_since, turns = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 result = {"minutes": minutes, "launch_exit": launch_status, "turns": turns}
+result["watchdog_timeout_s"] = float(os.environ["SOAK_WATCHDOG_S"]) if os.environ.get("SOAK_WATCHDOG_S") else "hal/hyq/safety.yaml"
 try:
     verdict = json.load(open(f"{out}/scenario.json"))
 except (OSError, ValueError) as error:

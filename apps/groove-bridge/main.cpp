@@ -155,25 +155,26 @@ int bridge_main(const runtime::CommandLine& command_line) {
   heartbeat.set_state(ProcessState::kReady);
   GROOVE_LOG_INFO("running%s", duration_s > 0.0 ? " for a fixed duration" : " until SIGINT");
 
-  if (clock == ClockMode::kLockstep && config.lockstep_start_wait_s > 0.0) {
+  if (config.start_wait_s > 0.0) {
     const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
-        std::chrono::duration<double>(config.lockstep_start_wait_s));
+        std::chrono::duration<double>(config.start_wait_s));
     if (command_reader.wait_for_publishers(1, wait) &&
-        state_writer.wait_for_subscribers(config.lockstep_start_readers, wait)) {
+        state_writer.wait_for_subscribers(config.start_readers, wait)) {
       // The controller's readers and writers are announced together; give the reverse match a moment.
       runtime::sleep_unless_shutdown(std::chrono::milliseconds(200));
-      GROOVE_LOG_INFO("lockstep: controller and %d hal/state reader(s) matched", config.lockstep_start_readers);
+      GROOVE_LOG_INFO("%s: controller and %d hal/state reader(s) matched", clock_name.c_str(), config.start_readers);
     } else {
-      GROOVE_LOG_WARN("lockstep: no controller and %d hal/state reader(s) within %.1f s: running on without",
-                      config.lockstep_start_readers, config.lockstep_start_wait_s);
+      GROOVE_LOG_WARN("%s: no controller and %d hal/state reader(s) within %.1f s: running on without",
+                      clock_name.c_str(), config.start_readers, config.start_wait_s);
     }
   }
-  if (clock == ClockMode::kLockstep && config.lockstep_start_on_activation) {
+  if (config.start_on_activation) {
     // Sim time starts when the operator activates: the activation is handled at tick 0 whatever
-    // the wall-clock timing, so a lockstep run is the same run every time.
+    // the wall-clock timing, so a lockstep run is the same run every time, and in real time the
+    // simulated robot is not left to idle's damping while the activation is on its way.
     const auto give_up = std::chrono::steady_clock::now() +
                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(config.lockstep_start_wait_s));
+                             std::chrono::duration<double>(config.start_wait_s));
     const auto activation_taken = [&] {
       for (std::size_t i = 0; i < carried_requests; ++i) {
         if (requests[i] == ModeRequest::kActivate) return true;
@@ -185,9 +186,9 @@ int bridge_main(const runtime::CommandLine& command_line) {
       take_requests(0, carried_requests);
     }
     if (activation_taken()) {
-      GROOVE_LOG_INFO("lockstep: activation received, starting at tick 0");
+      GROOVE_LOG_INFO("%s: activation received, starting at tick 0", clock_name.c_str());
     } else if (!runtime::shutdown_requested()) {
-      GROOVE_LOG_WARN("lockstep: no activation within %.1f s: starting in damping", config.lockstep_start_wait_s);
+      GROOVE_LOG_WARN("%s: no activation within %.1f s: starting in damping", clock_name.c_str(), config.start_wait_s);
     }
   }
   const std::int64_t wall_start_ns = monotonic_ns();

@@ -1,7 +1,9 @@
 // groove-scenario: drives a simulated run and judges it as it goes. It requests the bridge's
 // activation until hal/status reports it active (the operator's step in a real start-up), feeds every sample of
 // sim/ground_truth, planner/reference, wbc/grf, wbc/command, hal/state and estimator/state to
-// the RunEvaluator (components/evaluation), prints a progress line, and ends the run when the
+// the RunEvaluator (components/evaluation) — the hal/state → wbc/command latency from the DDS
+// source timestamps (when the bridge and the wbc wrote them: the scenario's own scheduling does
+// not enter it) — prints a progress line, and ends the run when the
 // crawl is over (the planner is back in stand after crawling), the planner halted, the robot fell
 // or the sim time limit passed. At the end it prints the verdict against the limits of its
 // parameter file and writes it with the summary to --summary FILE. Simulation only.
@@ -233,7 +235,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
   };
   // Activation: as soon as the bridge listens, and again every 0.5 s until hal/status reports the
   // bridge active (the request is volatile: one written before the bridge's reader has matched
-  // this writer is lost). A lockstep bridge with lockstep_start_on_activation holds tick 0 for it,
+  // this writer is lost). A lockstep bridge with start_on_activation holds tick 0 for it,
   // so the run starts at the same tick every time. A bridge that ticks already (real time) is
   // activated only once wbc/command answers its ticks: activating before the controller's first
   // command trips the watchdog into damping. Once the bridge was active no request is repeated:
@@ -263,7 +265,6 @@ int scenario_main(const runtime::CommandLine& command_line) {
   double next_progress_s = 0.0;
   const auto wall_start = Clock::now();
   std::optional<Clock::time_point> first_truth_wall, end_reached_wall;
-  const auto since_start_ns = [&] { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - wall_start).count(); };
 
   while (end == EndReason::kRunning) {
     if (runtime::shutdown_requested()) {
@@ -277,10 +278,10 @@ int scenario_main(const runtime::CommandLine& command_line) {
       bridge_was_active = bridge_was_active || x.mode == HalMode::kActive;
     });
     runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& x) {
-      if (seen(4, x.tick)) evaluator.add_hal(x, since_start_ns());
+      if (seen(4, x.tick)) evaluator.add_hal(x, hal_reader.last_source_timestamp_ns());
     });
     runtime::drain(command_reader, command_msg, command, rejects[3], [&](const JointCommand& x) {
-      if (seen(3, x.tick)) evaluator.add_command(x, since_start_ns());
+      if (seen(3, x.tick)) evaluator.add_command(x, command_reader.last_source_timestamp_ns());
     });
     runtime::drain(grf_reader, grf_msg, grf, rejects[2], [&](const GrfReport& x) {
       if (seen(2, x.tick)) evaluator.add_grf(x);

@@ -6,9 +6,9 @@ robot:
 bridge:
   rate_hz: 1000.0               # HAL rate (--rate); the paper's low-level loop ran at 800 Hz
   lockstep_timeout_s: 0.5       # lockstep: longest wait for the wbc/command of a tick (writer matched)
-  lockstep_start_wait_s: 30.0   # lockstep: wait for a controller (wbc/command writer) before tick 0
-  lockstep_start_readers: 1     # lockstep: ... and this many hal/state readers (each process of the launch that reads it)
-  lockstep_start_on_activation: false  # lockstep: then hold tick 0 until activated (deterministic scenarios)
+  start_wait_s: 30.0            # wait for a controller (wbc/command writer) before tick 0 (both clocks)
+  start_readers: 1              # ... and this many hal/state readers (each process of the launch that reads it)
+  start_on_activation: false    # then hold tick 0 until activated (deterministic lockstep scenarios; real time: no drop before it)
   status_rate_hz: 50.0          # hal/status publication rate
   start: standing               # resting | standing (--start)
 

@@ -6,7 +6,8 @@
 # - the judge (groove-scenario) ends the run at its sim time limit (soak.sh sets
 #   scenario.time_limit_s), or earlier on a fall or a planner halt; its summary has the
 #   wall-clock figures: deadline_misses (commands more than 1 ms after their hal/state) and
-#   latency_hal_state_to_wbc_command_us, from its own receive times (the recorder's in groove-report);
+#   latency_hal_state_to_wbc_command_us, from the DDS source timestamps (the recorder's receive
+#   times in groove-report);
 # - no recorder: `groove-topic record --all` keeps 3.5 kB per tick (measured: 329 MB for 92,714
 #   ticks of the lockstep walk, 25 MB for 7,146 real-time ticks), 213 MB per minute at 1 kHz,
 #   6.4 GB for 30 minutes, and nothing in the soak's figures needs it.
@@ -36,9 +37,11 @@ processes:
     ends_launch: true
   - name: bridge
     executable: groove-bridge
-    # As in vgroove-realtime.yaml: the bridge starts in damping at once; the scenario activates it
-    # when the controller answers its ticks. Sensor noise and biases of a HyQ-class robot.
+    # As in vgroove-realtime.yaml: the bridge holds tick 0 until its four hal/state readers and
+    # the wbc are matched and the scenario has activated it. Sensor noise and biases of a
+    # HyQ-class robot.
     arguments: [--driver, sim, --clock, realtime, --set, sim.terrain=terrain_vgroove50.yaml,
+                --set, bridge.start_readers=4, --set, bridge.start_on_activation=true,
                 --set, sim.noise.q_stddev_rad=3.0e-5, --set, sim.noise.qd_stddev_rad_s=0.02,
                 --set, sim.noise.tau_stddev_Nm=0.5, --set, sim.noise.tau_bias_Nm=0.3,
                 --set, "sim.noise.orientation_bias_rad=[-0.0015, -0.002, 0.005]",

@@ -57,7 +57,7 @@ processes:
     executable: groove-bridge
     # The sensor noise and biases of vgroove.yaml (components/estimation/README.md has the reasoning).
     arguments: [--driver, sim, --clock, lockstep, --set, sim.terrain=terrain_vgroove50.yaml,
-                --set, bridge.lockstep_start_readers=5, --set, bridge.lockstep_start_on_activation=true,
+                --set, bridge.start_readers=5, --set, bridge.start_on_activation=true,
                 --set, sim.noise.q_stddev_rad=3.0e-5, --set, sim.noise.qd_stddev_rad_s=0.02,
                 --set, sim.noise.tau_stddev_Nm=0.5, --set, sim.noise.tau_bias_Nm=0.3,
                 --set, "sim.noise.orientation_bias_rad=[-0.0015, -0.002, 0.005]",

@@ -47,11 +47,15 @@ processes:
     ends_launch: true
   - name: bridge
     executable: groove-bridge
-    # real time: the bridge starts in idle (damping) at once; the scenario activates it once the
-    # controller answers its ticks, and the planner stands the robot up after the estimator converged
+    # real time: the bridge holds tick 0 until the chain's five hal/state readers and the wbc are
+    # matched (bridge.start_readers) and the scenario has activated it (bridge.start_on_activation):
+    # in idle's damping the simulated standing robot would drop 0.15 m in the 0.2 s that discovery
+    # and the activation take. Then the clock runs; the planner stands the robot up once the
+    # estimator converged.
     # Sensor noise and biases of a HyQ-class robot (components/estimation/README.md has the
     # reasoning): 80,000-count encoders, differenced velocities, load cells, a tactical-grade IMU.
     arguments: [--driver, sim, --clock, realtime, --set, sim.terrain=terrain_vgroove50.yaml,
+                --set, bridge.start_readers=5, --set, bridge.start_on_activation=true,
                 --set, sim.noise.q_stddev_rad=3.0e-5, --set, sim.noise.qd_stddev_rad_s=0.02,
                 --set, sim.noise.tau_stddev_Nm=0.5, --set, sim.noise.tau_bias_Nm=0.3,
                 --set, "sim.noise.orientation_bias_rad=[-0.0015, -0.002, 0.005]",

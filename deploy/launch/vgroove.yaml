@@ -46,7 +46,7 @@ processes:
     # Sensor noise and biases of a HyQ-class robot (components/estimation/README.md has the
     # reasoning): 80,000-count encoders, differenced velocities, load cells, a tactical-grade IMU.
     arguments: [--driver, sim, --clock, lockstep, --set, sim.terrain=terrain_vgroove50.yaml,
-                --set, bridge.lockstep_start_readers=5, --set, bridge.lockstep_start_on_activation=true,
+                --set, bridge.start_readers=5, --set, bridge.start_on_activation=true,
                 --set, sim.noise.q_stddev_rad=3.0e-5, --set, sim.noise.qd_stddev_rad_s=0.02,
                 --set, sim.noise.tau_stddev_Nm=0.5, --set, sim.noise.tau_bias_Nm=0.3,
                 --set, "sim.noise.orientation_bias_rad=[-0.0015, -0.002, 0.005]",

@@ -160,9 +160,9 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
     c.rate_hz = *overrides.rate_hz;
   }
   c.lockstep_timeout_s = p.get_double("bridge.lockstep_timeout_s", {1e-4, 60.0});
-  c.lockstep_start_wait_s = p.get_double("bridge.lockstep_start_wait_s", {0.0, 600.0});
-  c.lockstep_start_readers = static_cast<int>(p.get_int("bridge.lockstep_start_readers", 1, 64));
-  c.lockstep_start_on_activation = p.get_bool("bridge.lockstep_start_on_activation");
+  c.start_wait_s = p.get_double("bridge.start_wait_s", {0.0, 600.0});
+  c.start_readers = static_cast<int>(p.get_int("bridge.start_readers", 1, 64));
+  c.start_on_activation = p.get_bool("bridge.start_on_activation");
   c.status_rate_hz = p.get_double("bridge.status_rate_hz", {0.1, 1000.0});
   c.start = parse_start_pose(p.get_choice("bridge.start", {"resting", "standing"}));
   if (overrides.start) c.start = *overrides.start;

@@ -177,21 +177,21 @@ void RunEvaluator::pair_estimate(const BaseState& estimate, const GroundTruth& t
   max_roll_pitch_error_rad_ = std::max(max_roll_pitch_error_rad_, roll_pitch);
 }
 
-void RunEvaluator::add_hal(const HalState& hal, std::optional<std::int64_t> receive_ns) {
+void RunEvaluator::add_hal(const HalState& hal, std::optional<std::int64_t> time_ns) {
   HalSample sample;
   sample.tick = hal.tick;
   sample.q_rad = hal.q_rad;
   sample.qd_rad_s = hal.qd_rad_s;
-  sample.receive_ns = receive_ns;
+  sample.time_ns = time_ns;
   hals_.put(hal.tick, sample);
   if (const JointCommand* command = commands_.find(hal.tick, tick_of<JointCommand>)) pair_command(*command, sample);
 }
 
-void RunEvaluator::add_command(const JointCommand& command, std::optional<std::int64_t> receive_ns) {
+void RunEvaluator::add_command(const JointCommand& command, std::optional<std::int64_t> time_ns) {
   commands_.put(command.tick, command);
   if (const HalSample* hal = hals_.find(command.tick, tick_of<HalSample>)) {
-    if (receive_ns && hal->receive_ns) {
-      latency_us_.push_back(static_cast<double>(*receive_ns - *hal->receive_ns) * 1e-3);
+    if (time_ns && hal->time_ns) {
+      latency_us_.push_back(static_cast<double>(*time_ns - *hal->time_ns) * 1e-3);
     }
     pair_command(command, *hal);
   }

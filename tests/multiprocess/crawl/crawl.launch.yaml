@@ -23,6 +23,6 @@ processes:
     executable: groove-bridge
     # tick 0 once the three hal/state readers (planner, wbc, scenario) are matched and the scenario
     # has activated: the same run every time
-    arguments: [--driver, sim, --clock, lockstep, --set, bridge.lockstep_start_readers=3,
-                --set, bridge.lockstep_start_on_activation=true]
+    arguments: [--driver, sim, --clock, lockstep, --set, bridge.start_readers=3,
+                --set, bridge.start_on_activation=true]
     config: ../../../deploy/config/bridge.yaml

@@ -152,7 +152,7 @@ start_bridge() {
   start bridge "$BIN/groove-bridge" --config "$CONFIG/bridge.yaml" --driver sim --clock lockstep \
     --set robot.urdf="$PWD/hyq_lying.urdf" "${safety[@]}" \
     --set sim.terrain="$TERRAIN" --set bridge.lockstep_timeout_s="$LOCKSTEP_TIMEOUT_S" \
-    --set bridge.lockstep_start_readers="$readers" --set bridge.lockstep_start_on_activation=true "$@"
+    --set bridge.start_readers="$readers" --set bridge.start_on_activation=true "$@"
 }
 
 # start_crawl: recorder, estimator (ESTIMATOR=1), planner crawling from start-up, wbc, bridge;

@@ -19,7 +19,7 @@ mode() { "$bin/groove-mode" "$@" --wait-s 10 >> mode.log 2>&1 || fail "groove-mo
 pids+=($!)
 "$bin/groove-wbc" --config "$config/wbc.yaml" --state-source ground-truth > wbc.log 2>&1 &
 pids+=($!)
-"$bin/groove-bridge" --driver sim --clock lockstep --config "$config/bridge.yaml" --set bridge.lockstep_start_readers=2 > bridge.log 2>&1 &
+"$bin/groove-bridge" --driver sim --clock lockstep --config "$config/bridge.yaml" --set bridge.start_readers=2 > bridge.log 2>&1 &
 pids+=($!)
 await "lockstep: controller and 2 hal/state reader\(s\) matched" 30 bridge.log
 

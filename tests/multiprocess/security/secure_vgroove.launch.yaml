@@ -39,7 +39,7 @@ processes:
   - name: bridge
     executable: groove-bridge
     arguments: [--driver, sim, --clock, lockstep, --set, sim.terrain=terrain_vgroove50.yaml,
-                --set, bridge.lockstep_start_readers=5, --set, bridge.lockstep_start_on_activation=true,
+                --set, bridge.start_readers=5, --set, bridge.start_on_activation=true,
                 --set, bridge.lockstep_timeout_s=10]
     config: ../../../deploy/config/bridge.yaml
     environment: {GROOVE_DDS_IDENTITY: bridge}

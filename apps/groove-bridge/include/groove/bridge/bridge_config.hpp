@@ -7,12 +7,15 @@
 // bridge.yaml (paths relative to the file):
 //   robot.urdf, robot.joint_map, robot.safety     files
 //   bridge.rate_hz                 HAL rate, Hz (the paper's low-level loop ran at 800 Hz)
-//   bridge.lockstep_start_wait_s  lockstep: before tick 0, wait up to this long until a wbc/command
-//                                 writer and a hal/state reader are matched (0: start at once), so a
-//                                 run does not depend on the order its processes were started in
-//   bridge.lockstep_start_readers  how many hal/state readers that wait means (every process of a
-//                                 launch that reads it: none then misses tick 0)
-//   bridge.lockstep_start_on_activation  lockstep: after that, hold tick 0 (up to the same wait)
+//   bridge.start_wait_s            before tick 0, wait up to this long until a wbc/command writer
+//                                  and start_readers hal/state readers are matched (0: start at
+//                                  once), so a run does not depend on the order its processes were
+//                                  started in; in real time, so that the simulated robot, standing
+//                                  at tick 0, is not left to the damping of idle while the chain
+//                                  is still being discovered (it drops 0.15 m in 0.2 s)
+//   bridge.start_readers           how many hal/state readers that wait means (every process of a
+//                                  launch that reads it: none then misses tick 0)
+//   bridge.start_on_activation     after that, hold tick 0 (up to the same wait)
 //                                 until an activation request arrived, and handle it at tick 0:
 //                                 a scenario then starts at the same tick every run
 //   bridge.lockstep_timeout_s      lockstep: longest wait for the wbc/command of a tick while a
@@ -44,9 +47,9 @@ const char* to_string(StartPose pose);
 struct BridgeConfig {
   double rate_hz = 0.0;
   double lockstep_timeout_s = 0.0;
-  double lockstep_start_wait_s = 0.0;  // lockstep: wait this long for a controller before tick 0
-  int lockstep_start_readers = 1;
-  bool lockstep_start_on_activation = false;
+  double start_wait_s = 0.0;  // wait this long for a controller before tick 0
+  int start_readers = 1;
+  bool start_on_activation = false;
   double status_rate_hz = 0.0;
   StartPose start = StartPose::kStanding;
   driver::SafetyConfig safety;

@@ -32,8 +32,9 @@
 //   Σ |τ_fb| / Σ (|τ_ff| + |τ_fb|), summed over joints and ticks, with τ_ff the command's
 //   feed-forward torque and τ_fb = kp (q_des − q) + kd (qd_des − qd) its joint impedance part
 //   evaluated on the hal/state of the tick it answers.
-// - QP solve time (wbc/grf) and hal/state → wbc/command latency (receive times given by the
-//   caller, the same clock for both): median, 99th and 99.9th percentile; deadline misses = the
+// - QP solve time (wbc/grf) and hal/state → wbc/command latency (times given by the caller, the
+//   same clock for both: groove-scenario gives the DDS source timestamps, when the bridge wrote
+//   hal/state and the wbc wrote its answer; groove-report the recording's log times): median, 99th and 99.9th percentile; deadline misses = the
 //   commands that came more than one HAL period (1 / rate_hz) after their hal/state, too late for
 //   the next tick of a real-time bridge. Wall-clock figures: not reproducible between runs, unlike
 //   everything else.
@@ -122,9 +123,9 @@ class RunEvaluator {
   void add_reference(const PlannerReference& reference);
   void add_grf(const GrfReport& grf);
   void add_estimate(const BaseState& estimate);
-  // receive_ns: when the sample arrived (any clock, the same for both); nullopt: no latency.
-  void add_hal(const HalState& hal, std::optional<std::int64_t> receive_ns = std::nullopt);
-  void add_command(const JointCommand& command, std::optional<std::int64_t> receive_ns = std::nullopt);
+  // time_ns: when the sample was written or arrived (any clock, the same for both); nullopt: no latency.
+  void add_hal(const HalState& hal, std::optional<std::int64_t> time_ns = std::nullopt);
+  void add_command(const JointCommand& command, std::optional<std::int64_t> time_ns = std::nullopt);
   // A sample that failed validation: the run is not finite.
   void add_invalid() { finite_ = false; }
 
@@ -155,7 +156,7 @@ class RunEvaluator {
     std::uint64_t tick = 0;
     JointVector q_rad{JointVector::Zero()};
     JointVector qd_rad_s{JointVector::Zero()};
-    std::optional<std::int64_t> receive_ns;
+    std::optional<std::int64_t> time_ns;
   };
 
   bool judged(std::uint64_t tick) const;

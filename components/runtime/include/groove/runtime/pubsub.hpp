@@ -221,6 +221,12 @@ class Subscriber {
     return any;
   }
 
+  // When the writer wrote the sample last taken from DDS (before fault injection): its DDS source
+  // timestamp, ns since the epoch of the writer's system clock; nullopt before the first. Between
+  // two writers on one computer (or on clock-synchronised ones) the difference of two such stamps
+  // is the time between the two writes, whenever the reader got to the samples.
+  std::optional<std::int64_t> last_source_timestamp_ns() const { return last_source_timestamp_ns_; }
+
   // Samples whose payload did not deserialize, dropped by this reader's take() since it was created.
   std::uint64_t malformed_samples() const { return malformed_; }
 
@@ -260,6 +266,7 @@ class Subscriber {
       if (!info.valid_data) continue;
       const std::uint64_t tick = out.header().tick();
       if (!newest_received_tick_ || tick > *newest_received_tick_) newest_received_tick_ = tick;
+      last_source_timestamp_ns_ = info.source_timestamp.to_ns();
       return true;
     }
   }
@@ -277,6 +284,7 @@ class Subscriber {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::string_view topic_name_;
   std::optional<std::uint64_t> newest_received_tick_;
+  std::optional<std::int64_t> last_source_timestamp_ns_;
   std::unique_ptr<FaultInjector<Message>> injector_;
   std::unique_ptr<Message> in_;  // a sample DDS delivered, before the injector
   std::unique_ptr<Message> newest_;  // take_latest()'s candidate: `out` keeps the newest valid one
