@@ -7,6 +7,14 @@ set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export GROOVE_DOMAIN_ID=$DOMAIN GROOVE_DDS_PROFILES_FILE=$here/faults_dds.xml GROOVE_DDS_PROFILE=groove_faults
 
+# CLOCK=realtime (not in CI: the results depend on the machine's timing) runs the bridge on the
+# wall clock and the others with the input slack and timeouts of deploy/launch/vgroove-realtime.yaml.
+CLOCK=${CLOCK:-lockstep}
+realtime_set() {  # realtime_set COMPONENT: the real-time launch's settings of that component
+  [ "$CLOCK" = realtime ] || return 0
+  echo "--set $1.input_slack_ticks=5"
+}
+
 # Timeouts of the lockstep chain: a tick whose input does not come costs this much wall time
 # (README "Faults": with a process dead the simulation advances one tick per timeout). Short, so
 # the robot lowers itself in seconds; a live chain answers a tick in well under a millisecond.
@@ -107,16 +115,20 @@ cpu_s() { awk -v hz="$(getconf CLK_TCK)" '{ print ($14 + $15) / hz }' "/proc/$1/
 # The recorder does not overwrite a recording: the one a previous run left in this folder goes.
 start_recorder() { rm -f run.mcap; start recorder "$BIN/groove-topic" record -o run.mcap --all; }
 start_estimator() {
-  start estimator "$BIN/groove-estimator" --config "$CONFIG/estimator.yaml" --set estimator.input_timeout_s="$INPUT_TIMEOUT_S"
+  local timeout_s=$INPUT_TIMEOUT_S
+  [ "$CLOCK" = realtime ] && timeout_s=0.002
+  # shellcheck disable=SC2046
+  start estimator "$BIN/groove-estimator" --config "$CONFIG/estimator.yaml" --set estimator.input_timeout_s="$timeout_s" \
+    $(realtime_set estimator)
 }
 state_source() { [ "${ESTIMATOR:-1}" = 1 ] && echo estimator || echo ground-truth; }
 start_planner() {
   start planner "$BIN/groove-planner" --config "$CONFIG/planner.yaml" --state-source "$(state_source)" \
-    --set planner.input_timeout_s="$INPUT_TIMEOUT_S" "$@"
+    --set planner.input_timeout_s="$INPUT_TIMEOUT_S" $(realtime_set planner) "$@"
 }
 start_wbc() {
   start wbc "$BIN/groove-wbc" --config "$CONFIG/wbc.yaml" --state-source "$(state_source)" \
-    --set wbc.input_timeout_s="$INPUT_TIMEOUT_S"
+    --set wbc.input_timeout_s="$INPUT_TIMEOUT_S" $(realtime_set wbc)
 }
 # The simulated robot of the fault tests: hal/hyq/hyq.urdf with contact spheres under the trunk
 # (its four bottom corners and its middle) and at the knees, so that a robot whose joints are only
@@ -149,7 +161,7 @@ start_bridge() {
     sed -E "s/^( *damping_Nm_s_rad:).*/\1 $SAFETY_DAMPING/" "$CONFIG/../../hal/hyq/safety.yaml" > safety.yaml
     safety=(--set robot.safety="$PWD/safety.yaml")
   fi
-  start bridge "$BIN/groove-bridge" --config "$CONFIG/bridge.yaml" --driver sim --clock lockstep \
+  start bridge "$BIN/groove-bridge" --config "$CONFIG/bridge.yaml" --driver sim --clock "$CLOCK" \
     --set robot.urdf="$PWD/hyq_lying.urdf" "${safety[@]}" \
     --set sim.terrain="$TERRAIN" --set bridge.lockstep_timeout_s="$LOCKSTEP_TIMEOUT_S" \
     --set bridge.start_readers="$readers" --set bridge.start_on_activation=true "$@"
@@ -164,7 +176,7 @@ start_crawl() {
   start_planner --auto-start crawl
   start_wbc
   start_bridge $readers
-  await "lockstep: controller and $readers hal/state reader" bridge 60
+  await "$CLOCK: controller and $readers hal/state reader" bridge 60
   activate "fault test"
   await "-> crawl" planner 60
 }

@@ -5,6 +5,8 @@
 # restarted, groove-mode stand and activate follow, and the robot must stand again. fault_check
 # judges the recording (damping latency, sink speed and tilt while lowered, torque step after the
 # re-activation, standing again, no invalid sample); the logs must hold no NaN.
+# CLOCK=realtime (lib.sh) runs the same cell with the bridge on the wall clock (by hand, not in
+# CI; README "Faults" has the figures).
 # usage: run_kill.sh BIN TESTS CONFIG DOMAIN VICTIM MAX_SINK_M_S MAX_TORQUE_STEP_NM
 BIN=$1 TESTS=$2 CONFIG=$3 DOMAIN=$4 victim=$5 max_sink=$6 max_step=$7
 source "$(dirname "$0")/lib.sh"
