@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <system_error>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -75,6 +76,13 @@ class Reader {
   std::string source_;
 };
 
+// fs::exists without its exception: a path the system cannot even check (too long, a file where a
+// folder should be) is a file that does not exist for a launch file (found by the launch fuzzer).
+bool file_exists(const std::string& path) {
+  std::error_code error;
+  return fs::exists(path, error);
+}
+
 std::string resolve_path(const std::string& directory, const std::string& path) {
   const fs::path p(path);
   return (p.is_absolute() ? p : fs::path(directory) / p).lexically_normal().string();
@@ -100,7 +108,7 @@ ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const st
   if (node["arguments"]) spec.arguments = reader.strings(node["arguments"], at + ".arguments");
   if (node["config"]) {
     spec.config_file = resolve_path(directory, reader.string(node["config"], at + ".config"));
-    if (!fs::exists(spec.config_file)) reader.fail(at + ".config", "file '" + spec.config_file + "' does not exist");
+    if (!file_exists(spec.config_file)) reader.fail(at + ".config", "file '" + spec.config_file + "' does not exist");
   }
   if (node["host"]) {
     spec.host = reader.string(node["host"], at + ".host");
@@ -193,7 +201,7 @@ LaunchDescription parse_launch_text(const std::string& yaml_text, const std::str
   if (launch["dds_profile"]) description.dds_profile = reader.string(launch["dds_profile"], "launch.dds_profile");
   if (launch["dds_profiles_file"]) {
     description.dds_profiles_file = resolve_path(directory, reader.string(launch["dds_profiles_file"], "launch.dds_profiles_file"));
-    if (!fs::exists(description.dds_profiles_file)) {
+    if (!file_exists(description.dds_profiles_file)) {
       reader.fail("launch.dds_profiles_file", "file '" + description.dds_profiles_file + "' does not exist");
     }
   }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -291,7 +292,8 @@ std::string Parameters::get_existing_path(std::string_view key) const {
   std::filesystem::path path(value);
   if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
   path = path.lexically_normal();
-  if (!std::filesystem::exists(path)) fail(key, "file '" + path.string() + "' does not exist");
+  std::error_code error;  // a path too long to check is one that does not exist, not an exception
+  if (!std::filesystem::exists(path, error)) fail(key, "file '" + path.string() + "' does not exist");
   return path.string();
 }
 
