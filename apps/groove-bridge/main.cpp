@@ -79,10 +79,11 @@ int bridge_main(const runtime::CommandLine& command_line) {
     end = std::min(loaded.description.find('\n', begin), loaded.description.size());
     GROOVE_LOG_INFO("  %s", loaded.description.substr(begin, end - begin).c_str());
   }
-  GROOVE_LOG_INFO("driver sim, clock %s, %.1f Hz, start %s, watchdog %u ticks, lowering %u ticks, activation blend "
-                  "%u ticks, terrain of %d surfaces",
+  GROOVE_LOG_INFO("driver sim, clock %s, %.1f Hz, start %s, watchdog %u ticks, at least %u commands in %u ticks, "
+                  "lowering %u ticks, activation blend %u ticks, terrain of %d surfaces",
                   clock_name.c_str(), config.rate_hz, bridge::to_string(config.start), config.safety.watchdog_ticks,
-                  config.safety.lowering_ticks, config.safety.activation_blend_ticks, config.sim.terrain.size());
+                  config.safety.min_commands_in_window, config.safety.command_window_ticks, config.safety.lowering_ticks,
+                  config.safety.activation_blend_ticks, config.sim.terrain.size());
   const sim::InitialPose& start = config.sim.initial_pose;
   const Eigen::Vector3d rpy_deg = start.rpy_rad * 180.0 / M_PI;
   const JointVector& q0 = start.q_rad;
@@ -97,7 +98,7 @@ int bridge_main(const runtime::CommandLine& command_line) {
     throw std::runtime_error("sim driver: " + std::string(driver.last_error()));
   }
   driver::SafetyLayer safety(config.safety);
-  bridge::StatusReporter reporter(config.safety.watchdog_ticks);
+  bridge::StatusReporter reporter(config.safety);
 
   runtime::Participant participant(command_line.dds_options(), "groove-bridge");
   runtime::HeartbeatPublisher heartbeat(participant, "groove-bridge", period_s);
@@ -273,7 +274,9 @@ int bridge_main(const runtime::CommandLine& command_line) {
 
     const driver::SafetyInputs inputs{have_command ? &command : nullptr, {requests.data(), request_count}, driver_fault};
     const driver::SafetyOutput& out = safety.step(state, inputs);
-    reporter.on_step(out, inputs.command);
+    if (reporter.on_step(out, inputs.command)) {
+      GROOVE_LOG_INFO("tick %llu: %s", static_cast<unsigned long long>(k), reporter.last_event());
+    }
     heartbeat.set_state(out.status.mode == HalMode::kActive  ? ProcessState::kRunning
                         : out.status.mode == HalMode::kFault ? ProcessState::kFault
                                                              : ProcessState::kReady);

@@ -11,6 +11,14 @@ safety:
   # 50 ms is 50 ticks at 1 kHz (40 at 800 Hz): a few controller periods, short against the time
   # a standing HyQ needs to sag noticeably once its joints are only damped.
   watchdog_timeout_s: 0.05
+  # Commands that come, but too seldom: fewer than min_command_share of the ticks of the last
+  # command_window_s (in active) with a fresh accepted command -> damping too. The simulated HyQ
+  # crawled the V-groove with 40 % of its commands lost (60 % of the ticks with one), slipped more
+  # than 2 mm with 60 % lost, and fell, still active, with 80 % lost. With 30 % over 0.2 s, 40 %
+  # lost never trips (60 of 200 ticks is 8 standard deviations below the mean) and 80 % trips at
+  # once (README "Faults").
+  command_window_s: 0.2
+  min_command_share: 0.3
   # Soft limits: a restoring spring-damper inside this band at each end of every joint range.
   soft_limit_margin_rad: 0.05
   soft_limit_stiffness_Nm_rad: 500.0    # 25 N m at the hard limit

@@ -1,5 +1,6 @@
 #include "groove/bridge/bridge_config.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -111,6 +112,10 @@ driver::SafetyConfig safety(const Parameters& s, const model::Model& model, cons
   c.damping_Nm_s_rad = s.get_double("safety.damping_Nm_s_rad", {1e-6, 1e4});
   c.watchdog_ticks = driver::ticks_for("safety.watchdog_timeout_s", s.get_double("safety.watchdog_timeout_s", {1e-4, 60.0}),
                                        period_s);
+  c.command_window_ticks = driver::ticks_for("safety.command_window_s", s.get_double("safety.command_window_s", {1e-4, 60.0}),
+                                             period_s);
+  const double min_command_share = s.get_double("safety.min_command_share", {1e-3, 1.0});
+  c.min_commands_in_window = static_cast<std::uint32_t>(std::ceil(min_command_share * c.command_window_ticks));
   c.soft_limit_margin_rad = s.get_double("safety.soft_limit_margin_rad", {0.0, 1.0});
   c.soft_limit_stiffness_Nm_rad = s.get_double("safety.soft_limit_stiffness_Nm_rad", kNonNegative);
   c.soft_limit_damping_Nm_s_rad = s.get_double("safety.soft_limit_damping_Nm_s_rad", kNonNegative);

@@ -44,32 +44,43 @@ void StatusReporter::on_mode_request(ModeRequest request, std::string_view reque
 void StatusReporter::on_conversion_reject(std::uint64_t command_tick, std::string_view field,
                                           std::string_view problem) noexcept {
   ++conversion_rejects_;
+  if (mode_event_unreported_) return;
   set_event("wbc/command tick %llu rejected: %.*s is %.*s", static_cast<unsigned long long>(command_tick),
             static_cast<int>(field.size()), field.data(), static_cast<int>(problem.size()), problem.data());
 }
 
-void StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand* command) noexcept {
+bool StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand* command) noexcept {
   const HalStatus& s = out.status;
   if (command != nullptr) {
     if (s.rejected_commands != last_safety_rejects_) {
-      const std::string_view why = driver::to_string(out.last_rejection);
-      set_event("wbc/command tick %llu rejected by the safety layer: %.*s",
-                static_cast<unsigned long long>(command->tick), static_cast<int>(why.size()), why.data());
+      if (!mode_event_unreported_) {
+        const std::string_view why = driver::to_string(out.last_rejection);
+        set_event("wbc/command tick %llu rejected by the safety layer: %.*s",
+                  static_cast<unsigned long long>(command->tick), static_cast<int>(why.size()), why.data());
+      }
     } else {
       has_accepted_ = true;
       last_accepted_tick_ = command->tick;
     }
   }
   last_safety_rejects_ = s.rejected_commands;
+  // The safety layer's watchdog counts from the later of the last accepted command and the
+  // activation: the event names the one it counted from.
+  if (s.mode == HalMode::kActive && last_mode_ != HalMode::kActive) activation_tick_ = s.tick;
   if (s.mode != last_mode_) {
-    if (s.watchdog_trips != last_watchdog_trips_) {
-      if (has_accepted_) {
+    if (out.trip == driver::WatchdogTrip::kCommandRate) {
+      set_event("%s -> %s: command rate at tick %llu, %u commands in %u ticks, min %u", to_string(last_mode_),
+                to_string(s.mode), static_cast<unsigned long long>(s.tick), out.commands_in_window,
+                command_window_ticks_, min_commands_in_window_);
+    } else if (s.watchdog_trips != last_watchdog_trips_) {
+      if (has_accepted_ && last_accepted_tick_ >= activation_tick_) {
         set_event("%s -> %s: watchdog at tick %llu, last command tick %llu, limit %u",
                   to_string(last_mode_), to_string(s.mode), static_cast<unsigned long long>(s.tick),
                   static_cast<unsigned long long>(last_accepted_tick_), watchdog_ticks_);
       } else {
-        set_event("%s -> %s: watchdog at tick %llu, no command since activation, limit %u",
-                  to_string(last_mode_), to_string(s.mode), static_cast<unsigned long long>(s.tick), watchdog_ticks_);
+        set_event("%s -> %s: watchdog at tick %llu, activated at tick %llu, no command, limit %u",
+                  to_string(last_mode_), to_string(s.mode), static_cast<unsigned long long>(s.tick),
+                  static_cast<unsigned long long>(activation_tick_), watchdog_ticks_);
       }
     } else if (has_request_) {
       set_event("%s -> %s: %s by %s (%s)", to_string(last_mode_), to_string(s.mode), to_string(request_),
@@ -79,9 +90,12 @@ void StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand
                 to_string(s.mode), static_cast<unsigned long long>(s.tick));
     }
   }
+  const bool mode_changed = s.mode != last_mode_;
+  if (mode_changed) mode_event_unreported_ = true;
   last_mode_ = s.mode;
   last_watchdog_trips_ = s.watchdog_trips;
   has_request_ = false;
+  return mode_changed;
 }
 
 void StatusReporter::on_period(double period_s) noexcept {
@@ -104,6 +118,7 @@ const HalStatus& StatusReporter::report(const driver::SafetyOutput& out) noexcep
   period_sum_s_ = 0.0;
   period_max_s_ = 0.0;
   periods_ = 0;
+  mode_event_unreported_ = false;
   return status_;
 }
 

@@ -71,6 +71,14 @@ void SafetyConfig::validate() const {
     reject_field("damping_Nm_s_rad", -1, damping_Nm_s_rad, "must be finite and > 0");
   }
   if (watchdog_ticks < 1) reject_field("watchdog_ticks", -1, watchdog_ticks, "must be >= 1");
+  if (command_window_ticks < 1 || command_window_ticks > kMaxCommandWindowTicks) {
+    reject_field("command_window_ticks", -1, command_window_ticks,
+                 "must be >= 1 and <= " + std::to_string(kMaxCommandWindowTicks));
+  }
+  if (min_commands_in_window < 1 || min_commands_in_window > command_window_ticks) {
+    reject_field("min_commands_in_window", -1, min_commands_in_window,
+                 "must be >= 1 and <= command_window_ticks (" + std::to_string(command_window_ticks) + ")");
+  }
   if (!(period_s > 0.0) || !std::isfinite(period_s)) {
     reject_field("period_s", -1, period_s, "must be finite and > 0");
   }
@@ -151,20 +159,31 @@ const SafetyOutput& SafetyLayer::step(const HalState& state, const SafetyInputs&
   if (!tick_went_back) last_state_tick_ = tick;
   has_state_tick_ = true;
 
+  bool accepted = false;
   if (inputs.command != nullptr) {
     const RejectReason reason = validate(*inputs.command, tick);
     if (reason == RejectReason::kNone) {
       command_ = *inputs.command;
       has_command_ = true;
+      accepted = true;
     } else {
       ++out_.status.rejected_commands;
       out_.last_rejection = reason;
     }
   }
 
-  if (mode_ == HalMode::kActive && watchdog_expired(tick)) {
-    enter_damping(state);
-    ++out_.status.watchdog_trips;
+  out_.trip = WatchdogTrip::kNone;
+  if (mode_ == HalMode::kActive) {
+    const bool rate_too_low = command_rate_too_low(accepted);
+    if (watchdog_expired(tick)) {
+      out_.trip = WatchdogTrip::kSilence;
+    } else if (rate_too_low) {
+      out_.trip = WatchdogTrip::kCommandRate;
+    }
+    if (out_.trip != WatchdogTrip::kNone) {
+      enter_damping(state);
+      ++out_.status.watchdog_trips;
+    }
   }
 
   JointVector& tau = out_.torque.tau_Nm;
@@ -246,6 +265,9 @@ void SafetyLayer::apply_request(ModeRequest request, const HalState& state) noex
         blend_ticks_ = mode_ == HalMode::kDamping ? 0 : config_.activation_blend_ticks;
         mode_ = HalMode::kActive;
         activation_tick_ = state.tick;
+        accepted_in_window_.reset();
+        active_ticks_ = 0;
+        out_.commands_in_window = 0;
       }
       break;
     case ModeRequest::kDamping:
@@ -337,6 +359,15 @@ bool SafetyLayer::watchdog_expired(std::uint64_t tick) const noexcept {
   const std::uint64_t ref =
       has_command_ ? std::max(activation_tick_, command_.tick) : activation_tick_;
   return tick - ref > config_.watchdog_ticks;
+}
+
+bool SafetyLayer::command_rate_too_low(bool accepted) noexcept {
+  const std::size_t slot = static_cast<std::size_t>(active_ticks_ % config_.command_window_ticks);
+  if (accepted_in_window_[slot]) --out_.commands_in_window;  // the tick leaving the window
+  accepted_in_window_[slot] = accepted;
+  if (accepted) ++out_.commands_in_window;
+  ++active_ticks_;
+  return active_ticks_ >= config_.command_window_ticks && out_.commands_in_window < config_.min_commands_in_window;
 }
 
 void SafetyLayer::add_soft_limits(const HalState& state, JointVector& tau_Nm) noexcept {

@@ -31,5 +31,6 @@ groove_add_unit_test(fault_injection_test SOURCES fault_injection_test.cpp
 # The bridge cell: the others wait (CPU share of one core below this) and resume with a new bridge.
 groove_fault_test(faults_kill_bridge 74 run_kill_bridge.sh 0.5)
 
-# Message faults: walks with the loss README "Faults" documents, damping far beyond it.
-groove_fault_test(faults_message_loss 75 run_loss.sh)
+# Message faults: walks with the loss README "Faults" documents, damping far beyond it, where the
+# robot must be lowered no faster than the kill cells allow.
+groove_fault_test(faults_message_loss 75 run_loss.sh 0.25)

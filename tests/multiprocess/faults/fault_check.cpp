@@ -1,12 +1,13 @@
 // fault_check: judges a recording (MCAP, groove-topic record --all) of a fault test.
 //
-//   fault_check FILE.mcap --watchdog-ticks N [--expect damping|none] [--max-sink-speed M_S]
+//   fault_check FILE.mcap --watchdog-ticks N [--expect damping|lowered|none] [--max-sink-speed M_S]
 //               [--max-torque-step NM] [--stand-height-m H --stand-tolerance-m T] [--max-tilt-deg D]
 //
 // Every sample of every groove topic must decode and pass runtime::from_msg (no NaN or Inf, no
 // out-of-range value anywhere in the recording). With --expect damping (a kill cell):
 //   - the bridge went from active to damping by its watchdog, at most N + 1 ticks after the tick
-//     of the last command in force (from hal/status last_event);
+//     of the last command in force, or of the activation if none came, or by its command rate
+//     (from hal/status last_event);
 //   - between that trip and the next activation (the damped window: it ends one hal/status
 //     period before the first status showing active again, since the activation came up to a
 //     period earlier) the base sank no faster than --max-sink-speed (sim/ground_truth, downward
@@ -15,6 +16,8 @@
 //     (hal/state joint_torque: the simulated sensor without noise is the torque applied) is at
 //     most --max-torque-step, and at the end the CoM stands --stand-height-m (the planner's
 //     stand.com_height_m) above the mean height of the foot centres, within --stand-tolerance-m.
+// With --expect lowered (a loss beyond what the crawl survives): the same trip and damped window,
+// which then lasts to the end of the recording; an activation after the trip fails.
 // Figures besides those checked: base height at the trip, at rest and the lowest; the time from
 // the trip until the base moves vertically slower than 1 cm/s for the rest of the damped window
 // (time_to_rest_s, absent if it never does); where the largest recovery step was (ticks after the
@@ -57,7 +60,8 @@ double number(const char* text, const char* option) {
 struct Options {
   std::string file;
   std::uint64_t watchdog_ticks = 0;
-  bool expect_damping = false;
+  bool expect_damping = false;  // damping or lowered
+  bool expect_recovery = false;  // damping: activated again after the trip, and standing
   double max_sink_speed_m_s = 0.0;
   double max_torque_step_Nm = 0.0;
   double stand_height_m = 0.0;
@@ -77,8 +81,9 @@ Options parse(int argc, char** argv) {
       o.watchdog_ticks = static_cast<std::uint64_t>(number(value(), "--watchdog-ticks"));
     } else if (arg == "--expect") {
       const std::string what = value();
-      if (what != "damping" && what != "none") fail("--expect must be damping or none");
-      o.expect_damping = what == "damping";
+      if (what != "damping" && what != "lowered" && what != "none") fail("--expect must be damping, lowered or none");
+      o.expect_damping = what != "none";
+      o.expect_recovery = what == "damping";
     } else if (arg == "--max-sink-speed") {
       o.max_sink_speed_m_s = number(value(), "--max-sink-speed");
     } else if (arg == "--max-torque-step") {
@@ -95,7 +100,7 @@ Options parse(int argc, char** argv) {
       fail("unknown argument " + arg);
     }
   }
-  if (o.file.empty()) fail("usage: fault_check FILE.mcap --watchdog-ticks N [--expect damping|none] ...");
+  if (o.file.empty()) fail("usage: fault_check FILE.mcap --watchdog-ticks N [--expect damping|lowered|none] ...");
   return o;
 }
 
@@ -252,13 +257,25 @@ int main(int argc, char** argv) {
   }
   if (!trip) fail("the bridge never went from active to damping");
   const HalStatus& tripped = r.status[*trip];
+  // The watchdog counts from the last command in force or, when none came after it, from the
+  // activation; or the command rate tripped it (groove-bridge's StatusReporter words each event).
   unsigned long long trip_tick = 0, last_command_tick = 0;
-  if (std::sscanf(tripped.last_event.data(), "active -> damping: watchdog at tick %llu, last command tick %llu",
-                  &trip_tick, &last_command_tick) != 2) {
-    fail(std::string("the damping was not the watchdog's: ") + tripped.last_event.data());
+  unsigned commands = 0, window = 0;
+  const char* event = tripped.last_event.data();
+  const bool rate_trip = std::sscanf(event, "active -> damping: command rate at tick %llu, %u commands in %u ticks",
+                                     &trip_tick, &commands, &window) == 3;
+  if (rate_trip) {
+    last_command_tick = trip_tick;
+    figure("commands_in_window_at_trip", commands);
+    figure("command_window_ticks", window);
+  } else if (std::sscanf(event, "active -> damping: watchdog at tick %llu, last command tick %llu", &trip_tick,
+                         &last_command_tick) != 2 &&
+             std::sscanf(event, "active -> damping: watchdog at tick %llu, activated at tick %llu, no command",
+                         &trip_tick, &last_command_tick) != 2) {
+    fail(std::string("the damping was not the watchdog's: ") + event);
   }
   const std::uint64_t latency = trip_tick - last_command_tick;
-  figure("damping_latency_ticks", static_cast<double>(latency));
+  if (!rate_trip) figure("damping_latency_ticks", static_cast<double>(latency));
   if (latency > o.watchdog_ticks + 1) {
     fail("damping " + std::to_string(latency) + " ticks after the last command, limit " + std::to_string(o.watchdog_ticks + 1));
   }
@@ -301,6 +318,12 @@ int main(int argc, char** argv) {
   if (rest_tick) figure("time_to_rest_s", static_cast<double>(*rest_tick - trip_tick) * period_s);
   if (sink > o.max_sink_speed_m_s) fail("the base sank at " + std::to_string(sink) + " m/s in damping");
   if (tilt > o.max_tilt_deg) fail("the base tilted by " + std::to_string(tilt) + " deg in damping");
+  if (!o.expect_recovery) {
+    if (reactivated) fail("the bridge was activated again after the trip");
+    std::printf("PASS: every sample valid; damping at tick %llu (%s); lowered, still damped at the end\n", trip_tick,
+                rate_trip ? "command rate" : "no command");
+    return 0;
+  }
   if (!reactivated) fail("the bridge was not activated again after the trip");
 
   const TorqueStep recovery = torque_step(damped_until, ~0ULL);

@@ -20,6 +20,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kWatchdogTicks = 5;
+// The command rate: at least 5 accepted commands in any 20 ticks of kActive, so that one command
+// every kWatchdogTicks ticks (4 in 20) is too few although never too old.
+constexpr std::uint32_t kCommandWindowTicks = 20;
+constexpr std::uint32_t kMinCommandsInWindow = 5;
 constexpr double kDamping = 8.0;
 constexpr double kMargin = 0.05;
 constexpr double kSoftK = 400.0;
@@ -52,6 +56,8 @@ SafetyConfig hyq_config() {
   c.kd_max_Nm_s_rad = 40.0;
   c.damping_Nm_s_rad = kDamping;
   c.watchdog_ticks = kWatchdogTicks;
+  c.command_window_ticks = kCommandWindowTicks;
+  c.min_commands_in_window = kMinCommandsInWindow;
   c.period_s = kPeriod;
   // The fold of hal/hyq/safety.yaml (knees flexed by 0.6 rad, hips by half of that the other way),
   // with a small HAA fold and gains different per joint, so that a mixed-up index shows.
@@ -215,6 +221,15 @@ TEST(SafetyConfig, RejectsEachBadFieldByName) {
   c = hyq_config();
   c.watchdog_ticks = 0;
   expect_rejected(c, "watchdog_ticks");
+  c = hyq_config();
+  c.command_window_ticks = SafetyConfig::kMaxCommandWindowTicks + 1;
+  expect_rejected(c, "command_window_ticks");
+  c = hyq_config();
+  c.min_commands_in_window = kCommandWindowTicks + 1;
+  expect_rejected(c, "min_commands_in_window");
+  c = hyq_config();
+  c.min_commands_in_window = 0;
+  expect_rejected(c, "min_commands_in_window");
   c = hyq_config();
   c.period_s = 0.0;
   expect_rejected(c, "period_s");
@@ -568,6 +583,52 @@ TEST_F(SafetyLayerTest, RejectedCommandsDoNotFeedTheWatchdog) {
   const SafetyOutput& out = tick(kWatchdogTicks + 1, &bad);
   EXPECT_EQ(out.status.mode, HalMode::kDamping);
   EXPECT_EQ(out.status.rejected_commands, kWatchdogTicks + 1);
+}
+
+TEST_F(SafetyLayerTest, ACommandEveryWatchdogLimitIsTooFewAndTripsWhenTheWindowIsFull) {
+  // Commands at 0, 5, 10, 15: none ever older than the limit, 4 in the first 20 ticks.
+  activate_at(0);
+  for (std::uint64_t k = 1; k + 1 < kCommandWindowTicks; ++k) {
+    const JointCommand cmd = pd_command(k);
+    const SafetyOutput& out = tick(k, k % kWatchdogTicks == 0 ? &cmd : nullptr);
+    ASSERT_EQ(out.status.mode, HalMode::kActive) << "tick " << k;
+    ASSERT_TRUE(out.command_applied) << "tick " << k;
+  }
+  const JointVector held = layer_.output().torque.tau_Nm;
+  const SafetyOutput& tripped = tick(kCommandWindowTicks - 1);
+  EXPECT_EQ(tripped.status.mode, HalMode::kDamping);
+  EXPECT_EQ(tripped.trip, WatchdogTrip::kCommandRate);
+  EXPECT_EQ(tripped.commands_in_window, 4u);
+  EXPECT_EQ(tripped.status.watchdog_trips, 1u);
+  EXPECT_EQ(tripped.safe_torque, SafeTorque::kLowering) << "the same controlled lowering as a silent controller's";
+  expect_torque(tripped, expected_lowering_torque(kCommandWindowTicks - 1, state_.q_rad, held, state_));
+  EXPECT_EQ(tick(kCommandWindowTicks).trip, WatchdogTrip::kNone) << "reported in the tick of the trip only";
+}
+
+TEST_F(SafetyLayerTest, EnoughCommandsInEveryWindowKeepItActive) {
+  activate_at(0);
+  for (std::uint64_t k = 1; k <= 10 * kCommandWindowTicks; ++k) {
+    const JointCommand cmd = pd_command(k);
+    const SafetyOutput& out = tick(k, k % 4 == 0 ? &cmd : nullptr);  // 5 in every 20 ticks
+    ASSERT_EQ(out.status.mode, HalMode::kActive) << "tick " << k;
+  }
+  EXPECT_EQ(layer_.output().commands_in_window, kMinCommandsInWindow);
+}
+
+TEST_F(SafetyLayerTest, TheCommandWindowStartsAgainAtEachActivation) {
+  activate_at(0);
+  std::uint64_t k = 1;
+  while (layer_.mode() == HalMode::kActive && k < 100) tick(k++);  // silent: the watchdog trips
+  ASSERT_EQ(layer_.output().trip, WatchdogTrip::kSilence);
+  // Activated again with a command every tick: the ticks before the trip are forgotten.
+  const std::uint64_t again = k;
+  for (; k < again + 3 * kCommandWindowTicks; ++k) {
+    const JointCommand cmd = pd_command(k);
+    const SafetyOutput& out = tick(k, &cmd, k == again ? std::initializer_list<ModeRequest>{ModeRequest::kActivate}
+                                                        : std::initializer_list<ModeRequest>{});
+    ASSERT_EQ(out.status.mode, HalMode::kActive) << "tick " << k;
+    ASSERT_EQ(out.commands_in_window, std::min<std::uint64_t>(k - again + 1, kCommandWindowTicks)) << "tick " << k;
+  }
 }
 
 TEST_F(SafetyLayerTest, AStaleCommandIsNotAppliedAfterActivation) {

@@ -89,6 +89,12 @@
 // tick where current tick − ref > watchdog_ticks: with watchdog_ticks = N and a last command for
 // tick k, tick k + N still applies it and tick k + N + 1 is in kDamping. A trip latches kDamping until
 // a mode request; kActivate re-arms the watchdog from the activation tick.
+// Command rate. Commands that arrive, but too seldom (a lossy link), never leave the watchdog's
+// limit, while each one is held for several ticks: the simulated HyQ crawled with 40 % of its
+// commands lost and fell, still active, with 80 %. So kActive also trips to kDamping when, once
+// command_window_ticks ticks have passed in kActive, fewer than min_commands_in_window of the
+// last command_window_ticks ticks (in kActive) accepted a command. It counts as a watchdog trip;
+// SafetyOutput::trip says which of the two tripped.
 //
 // Soft limits. Inside the band of width soft_limit_margin at each end of [q_min, q_max]
 // a restoring spring-damper is added:
@@ -131,6 +137,8 @@ struct SafetyConfig {
   // Δt the HAL period: choose D well below that bound.
   double damping_Nm_s_rad = kUnset;
   std::uint32_t watchdog_ticks = 0;             // ≥ 1, see "Watchdog" above
+  std::uint32_t command_window_ticks = 0;       // [1, kMaxCommandWindowTicks], see "Command rate"
+  std::uint32_t min_commands_in_window = 0;     // [1, command_window_ticks]
   double period_s = kUnset;                     // HAL tick period, s, > 0 (time base of the lowering)
 
   // The controlled lowering of kDamping (see above).
@@ -144,6 +152,7 @@ struct SafetyConfig {
   std::uint32_t activation_blend_ticks = 0;     // ≥ 1; 1: the command takes over at once
 
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  static constexpr std::uint32_t kMaxCommandWindowTicks = 4096;
 
   // Throws std::invalid_argument naming the field, the joint (index and name) and the value.
   void validate() const;
@@ -181,11 +190,21 @@ struct SafetyInputs {
   bool driver_fault = false;                    // the driver's last read()/write() failed
 };
 
+// What tripped kActive to kDamping (SafetyOutput::trip), for the tick of the trip.
+enum class WatchdogTrip : std::uint8_t {
+  kNone = 0,
+  kSilence,      // no accepted command for more than watchdog_ticks
+  kCommandRate,  // fewer than min_commands_in_window in the last command_window_ticks
+};
+
 struct SafetyOutput {
   TorqueCommand torque;                 // to write this tick; torque.tick = state.tick
   HalStatus status;                     // mode and cumulative counters
   RejectReason last_rejection = RejectReason::kNone;  // reason of the most recent rejection
   bool command_applied = false;         // the controller's command is in this tick's torque
+  WatchdogTrip trip = WatchdogTrip::kNone;  // set in the tick of a watchdog trip only
+  std::uint32_t commands_in_window = 0;     // accepted in the last command_window_ticks ticks
+                                            // of kActive (fewer since the activation)
   double command_weight = 0.0;          // its share w (activation blend), 0 when not applied
   SafeTorque safe_torque = SafeTorque::kDamping;  // the layer's own law this tick (in kActive:
                                                   // the one blended from)
@@ -211,6 +230,8 @@ class SafetyLayer {
   void enter_fault() noexcept;
   RejectReason validate(const JointCommand& command, std::uint64_t tick) const noexcept;
   bool watchdog_expired(std::uint64_t tick) const noexcept;
+  // Records whether this kActive tick accepted a command; true when the command rate trips.
+  bool command_rate_too_low(bool accepted) noexcept;
   // kDamping's law at this state: lowering, holding, or pure damping once a reading was out of range.
   SafeTorque damping_law(const HalState& state) noexcept;
   // The torque of `law` at this state, before soft limits and clamping.
@@ -228,6 +249,10 @@ class SafetyLayer {
   std::uint64_t activation_tick_ = 0;
   HalMode activated_from_ = HalMode::kIdle;  // kIdle or kDamping: the mode kActive came from
   std::uint32_t blend_ticks_ = 0;            // blend progress n (activation_blend_ticks: done)
+  // The command rate: per kActive tick since the activation, whether it accepted a command, in a
+  // ring of command_window_ticks slots; the slot of the n-th tick is n mod command_window_ticks.
+  std::bitset<SafetyConfig::kMaxCommandWindowTicks> accepted_in_window_;
+  std::uint64_t active_ticks_ = 0;
   std::uint64_t lowering_tick_ = 0;                       // k0
   JointVector lowering_q0_rad_{JointVector::Zero()};      // q0
   JointVector lowered_q_rad_{JointVector::Zero()};        // q_l
