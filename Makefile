@@ -1,12 +1,11 @@
 # groove: two commands on a fresh Debian 12 machine (as root, or with sudo):
-#   make test   install what is missing, build, run the whole test suite through CTest
+#   make test   install what is missing, build, run the whole test suite through CTest, then make fuzz-ci
 #   make demo   install, build, run the main scenario with every component as its own process
 # Other targets: build, bench, clean. BUILD_DIR and JOBS can be overridden.
 #   make soak   SOAK_MINUTES (30) minutes of the real-time V-groove walk forward and back: misses, latency, RSS (deploy/soak.sh; not in CI)
 # Fuzzing and sanitizers (tests/fuzz/README.md), each in its own build folder:
-#   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each (not in `make test`: the
-#                   clang build of the libraries takes ~23 min cold on 2 cores; `make test` replays
-#                   every fuzzer's committed regression inputs and seeds, tests/fuzz/README.md)
+#   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each; `make test` runs it after
+#                   the CTest suite (the clang build ~2.5 min cold on 2 cores, the fuzzing ~1 min)
 #   make fuzz       the same for FUZZ_SECONDS each (default 300)
 #   make test-asan  the whole test suite built with ASan + UBSan (gcc), in ASAN_BUILD_DIR
 
@@ -37,8 +36,14 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The fuzzers' short run comes after the suite, and also when the suite failed, so that one CI run
+# reports both; either failing fails `make test`.
 test: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS); suite=$$?; \
+	  $(MAKE) --no-print-directory -C $(CURDIR) fuzz-ci; fuzzing=$$?; \
+	  [ $$suite -eq 0 ] || echo "make test: the CTest suite failed (above)"; \
+	  [ $$fuzzing -eq 0 ] || echo "make test: make fuzz-ci failed (above)"; \
+	  [ $$suite -eq 0 ] && [ $$fuzzing -eq 0 ]
 
 demo: build
 	@deploy/demo.sh $(BUILD_DIR) $(ARGS)
