@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include <arpa/inet.h>
 #include <ifaddrs.h>
@@ -11,6 +12,8 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -27,6 +30,25 @@ namespace {
 std::string environment_or(const char* name, const std::string& fallback) {
   const char* value = std::getenv(name);
   return value != nullptr && *value != '\0' ? std::string(value) : fallback;
+}
+
+// Fast DDS's own messages go to stderr, like groove's log: its default consumer writes to
+// stdout, which tools such as `groove-topic echo` print their values on.
+void set_fastdds_log(const std::string& level) {
+  using dds::Log;
+  auto to_stderr = std::make_unique<dds::StdoutErrConsumer>();
+  to_stderr->stderr_threshold(Log::Kind::Info);
+  Log::ClearConsumers();
+  Log::RegisterConsumer(std::move(to_stderr));
+  if (level == "error") {
+    Log::SetVerbosity(Log::Error);
+  } else if (level == "warning") {
+    Log::SetVerbosity(Log::Warning);
+  } else if (level == "info") {
+    Log::SetVerbosity(Log::Info);
+  } else {
+    throw std::runtime_error("GROOVE_DDS_LOG: '" + level + "' is not a Fast DDS log level (error, warning, info)");
+  }
 }
 
 // Restricts every UDPv4 transport of the profile to one interface's address.
@@ -113,12 +135,14 @@ DdsOptions dds_options_from_environment() {
   options.interface_name = environment_or("GROOVE_DDS_INTERFACE", "");
   options.security_dir = environment_or("GROOVE_DDS_SECURITY_DIR", "");
   options.identity = environment_or("GROOVE_DDS_IDENTITY", "");
+  options.fastdds_log = environment_or("GROOVE_DDS_LOG", "error");
   return options;
 }
 
 Participant::Participant(const DdsOptions& options, const std::string& name)
     : options_(options), name_(name) {
   register_message_type_objects();
+  set_fastdds_log(options_.fastdds_log);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(options_.profiles_file) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(options_.profiles_file + ": cannot load the DDS XML profiles file");

@@ -2,10 +2,13 @@
 # so that any of them can be SIGKILLed and restarted — groove-mode requests, log waits, CPU use.
 # The caller sets BIN (build/bin), TESTS (build/tests), CONFIG (deploy/config) and DOMAIN, and
 # runs in its work folder: each start of process NAME logs to NAME.N.log (N = 1, 2, ...).
-# Every process is on the test's DDS profile (faults_dds.xml: localhost only, 2 s lease).
+# Every process is on the test's DDS profile (faults_dds.xml: localhost only, 2 s lease), and
+# logs Fast DDS's own warnings: what the shared-memory transport did with a killed process's
+# ports is then in the logs when a restarted one is not discovered.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export GROOVE_DOMAIN_ID=$DOMAIN GROOVE_DDS_PROFILES_FILE=$here/faults_dds.xml GROOVE_DDS_PROFILE=groove_faults
+export GROOVE_DDS_LOG=warning
 
 # CLOCK=realtime (not in CI: the results depend on the machine's timing) runs the bridge on the
 # wall clock and the others with the input slack and timeouts of deploy/launch/vgroove-realtime.yaml.
@@ -51,7 +54,7 @@ trap stop_all EXIT INT TERM
 fail() {
   echo "FAIL: $*"
   local f
-  for f in *.log; do echo "--- $f"; grep -E "WARN|ERROR|stopping" "$f" | cut -c1-220 | tail -8; done
+  for f in *.log; do echo "--- $f"; grep -E "WARN|ERROR| Warning\]| Error\]|stopping" "$f" | cut -c1-220 | tail -8; done
   exit 1
 }
 

@@ -74,6 +74,22 @@ TEST(Participant, UnknownProfileIsAClearError) {
   EXPECT_THROW(Participant(options, "bad-file"), std::runtime_error);
 }
 
+TEST(Participant, FastDdsLogLevelIsCheckedByName) {
+  DdsOptions options = test_options(23);
+  options.fastdds_log = "verbose";
+  try {
+    Participant participant(options, "bad-log-level");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("GROOVE_DDS_LOG: 'verbose' is not a Fast DDS log level"), std::string::npos)
+        << error.what();
+  }
+  options.fastdds_log = "warning";
+  EXPECT_NO_THROW(Participant(options, "warning-log-level"));
+  options.fastdds_log = "error";
+  EXPECT_NO_THROW(Participant(options, "error-log-level"));
+}
+
 }  // namespace
 }  // namespace groove::runtime
 
