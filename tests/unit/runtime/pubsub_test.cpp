@@ -60,15 +60,20 @@ TEST(PubSub, TakeLatestKeepsTheNewest) {
   EXPECT_EQ(newest, 4U);
 }
 
+// The message of the error creating a participant with `options`, empty if it was created.
+std::string creation_error(const DdsOptions& options) {
+  try {
+    Participant participant(options, "options-test");
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return {};
+}
+
 TEST(Participant, UnknownProfileIsAClearError) {
   DdsOptions options = test_options(23);
   options.profile = "no_such_profile";
-  try {
-    Participant participant(options, "bad-profile");
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("no participant profile named 'no_such_profile'"), std::string::npos);
-  }
+  EXPECT_NE(creation_error(options).find("no participant profile named 'no_such_profile'"), std::string::npos);
   options = test_options(23);
   options.profiles_file = "/nonexistent/profiles.xml";
   EXPECT_THROW(Participant(options, "bad-file"), std::runtime_error);
@@ -77,17 +82,12 @@ TEST(Participant, UnknownProfileIsAClearError) {
 TEST(Participant, FastDdsLogLevelIsCheckedByName) {
   DdsOptions options = test_options(23);
   options.fastdds_log = "verbose";
-  try {
-    Participant participant(options, "bad-log-level");
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("GROOVE_DDS_LOG: 'verbose' is not a Fast DDS log level"), std::string::npos)
-        << error.what();
-  }
+  const std::string error = creation_error(options);
+  EXPECT_NE(error.find("GROOVE_DDS_LOG: 'verbose' is not a Fast DDS log level"), std::string::npos) << error;
   options.fastdds_log = "warning";
-  EXPECT_NO_THROW(Participant(options, "warning-log-level"));
+  EXPECT_EQ(creation_error(options), "");
   options.fastdds_log = "error";
-  EXPECT_NO_THROW(Participant(options, "error-log-level"));
+  EXPECT_EQ(creation_error(options), "");
 }
 
 }  // namespace
