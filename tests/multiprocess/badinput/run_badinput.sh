@@ -33,6 +33,10 @@ BIN=$1 TESTS=$2 CONFIG=$3 DOMAIN=$4 CORPUS=$5
 INPUT_TIMEOUT_S=0.05 LOCKSTEP_TIMEOUT_S=0.1
 ESTIMATOR_TIMEOUT_S=0.02
 source "$(dirname "$0")/../faults/lib.sh"
+# UDP only: this test starts up to six participants at once beside the running chain, and over
+# shared memory one of them now and then matched nobody (Fast DDS 2.9 warning "Error receiving
+# data: No such file or directory" in its log; faults_dds.xml).
+export GROOVE_DDS_PROFILE=groove_faults_udp
 # The crawl's scenario distance (planner): of the CoM reference from the crawl start, which
 # shifts some 0.1 m sideways in the first step; 0.15 m is two steps, then the robot stands.
 DISTANCE_M=0.15

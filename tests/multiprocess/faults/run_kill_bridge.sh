@@ -2,7 +2,8 @@
 # The kill matrix's bridge cell: during the V-groove crawl (lockstep, estimator), SIGKILL the
 # bridge. The estimator, planner and wbc must notice that the hal/state publisher is gone, stay
 # alive and wait without spinning (CPU share over 5 s wall below MAX_CPU_SHARE of one core); a
-# restarted bridge must find them, and after groove-mode activate and stand the robot stands.
+# restarted bridge (on UDP only, see below) must find them, and after groove-mode activate and
+# stand the robot stands.
 # usage: run_kill_bridge.sh BIN TESTS CONFIG DOMAIN MAX_CPU_SHARE
 BIN=$1 TESTS=$2 CONFIG=$3 DOMAIN=$4 max_share=$5
 source "$(dirname "$0")/lib.sh"
@@ -20,7 +21,9 @@ for name in estimator planner wbc; do
   python3 -c "import sys; sys.exit(0 if $share < $max_share else 1)" || fail "$name used $share of a core waiting"
 done
 
-start_bridge 4
+# The new bridge on UDP only: on shared memory Fast DDS 2.9 would give it the dead one's ports
+# and reset them under the survivors (faults_dds.xml, docs/deployment.md "After a crash").
+GROOVE_DDS_PROFILE=groove_faults_udp start_bridge 4
 await "lockstep: controller and 4 hal/state reader" bridge 60
 activate "after the bridge restart"
 stand
