@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
   if (!o.expect_recovery) {
     if (reactivated) fail("the bridge was activated again after the trip");
     std::printf("PASS: every sample valid; damping at tick %llu (%s); lowered, still damped at the end\n", trip_tick,
-                rate_trip ? "command rate" : "no command");
+                rate_trip ? "command rate" : "no fresh command");
     return 0;
   }
   if (!reactivated) fail("the bridge was not activated again after the trip");

@@ -34,7 +34,7 @@ struct DdsOptions {
   // GROOVE_DDS_SECURITY_DIR and GROOVE_DDS_IDENTITY.
   std::string security_dir;
   std::string identity;
-  // What Fast DDS itself logs (to stdout, in its own format): "error" (its default), "warning"
+  // What Fast DDS itself logs (to stderr, in its own format): "error" (its default), "warning"
   // (also transport trouble: shared-memory ports found dead or recreated, buffers overwritten
   // before a reader took them) or "info". Env GROOVE_DDS_LOG; process-wide.
   std::string fastdds_log = "error";
