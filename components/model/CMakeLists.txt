@@ -14,6 +14,7 @@ groove_add_component(model
     src/joint_map.cpp
     src/kinematics.cpp
     src/leg_ik.cpp
+    src/mass_edit.cpp
     src/model.cpp
     src/model_builder.cpp
     src/rnea.cpp

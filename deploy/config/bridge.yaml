@@ -33,6 +33,14 @@ sim:
     stop_stiffness_Nm_rad: 2000.0      # hard-limit stops: 0.05 rad into the stop holds 100 N m
     stop_damping_Nm_s_rad: 20.0
     lag_time_constant_s: 0.0           # first-order torque-tracking lag; 0: ideal torque source
+    coulomb_friction_Nm: 0.0           # >= 0, every joint: -c tanh(qd / eps) opposing the joint's motion
+    coulomb_velocity_scale_rad_s: 0.01 # eps: >= 99 % of c above 0.027 rad/s (hal/sim/README.md)
+  # The plant differs from the URDF the controllers use (they are not told); 1 / 0: no difference.
+  model_error:
+    mass_scale: 1.0             # > 0 (0.01..100): every link's mass and rotational inertia x this
+  payload:                      # a point mass rigidly fixed to the trunk (not scaled by mass_scale)
+    mass_kg: 0.0                # >= 0
+    com_offset_m: [0.0, 0.0, 0.0]  # trunk frame, from the trunk's own CoM
   quaternion_stabilization_per_s: 10.0
   integrator:                   # CVODE; the choice is measured in hal/sim/README.md
     method: bdf                 # bdf | adams
@@ -50,6 +58,7 @@ sim:
     anchor_m: 1.0e-6
   rk4_step_s: 0.0               # > 0: the RK4 oracle at this step instead of CVODE (tests only)
   noise:                        # y = x + bias + stddev * N(0, 1), per joint / per IMU axis
+    latency_ticks: 0            # 0..1000: hal/state of tick k carries the sample of tick k - latency (ground truth: none)
     q_bias_rad: 0.0
     q_stddev_rad: 0.0
     qd_bias_rad_s: 0.0

@@ -193,6 +193,12 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   sim.plant.actuators.stop_stiffness_Nm_rad = p.get_double("sim.actuators.stop_stiffness_Nm_rad", {1e-6, 1e9});
   sim.plant.actuators.stop_damping_Nm_s_rad = p.get_double("sim.actuators.stop_damping_Nm_s_rad", kNonNegative);
   sim.plant.actuators.lag_time_constant_s = p.get_double("sim.actuators.lag_time_constant_s", {0.0, 1.0});
+  sim.plant.actuators.coulomb_friction_Nm.setConstant(p.get_double("sim.actuators.coulomb_friction_Nm", {0.0, 1e3}));
+  sim.plant.actuators.coulomb_velocity_scale_rad_s =
+      p.get_double("sim.actuators.coulomb_velocity_scale_rad_s", {1e-6, 10.0});
+  sim.mismatch.mass_scale = p.get_double("sim.model_error.mass_scale", {0.01, 100.0});
+  sim.mismatch.payload_mass_kg = p.get_double("sim.payload.mass_kg", {0.0, 1e3});
+  sim.mismatch.payload_com_offset_m = p.get_vector3("sim.payload.com_offset_m", {-10.0, 10.0});
   sim.plant.quaternion_stabilization_per_s = p.get_double("sim.quaternion_stabilization_per_s", {0.0, 1e4});
   sim.integrator = integrator(p);
   sim.tolerances.relative = p.get_double("sim.tolerances.relative", {1e-14, 1.0});
@@ -201,6 +207,8 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   sim.tolerances.anchor_m = p.get_double("sim.tolerances.anchor_m", {1e-16, 1.0});
   sim.rk4_step_s = p.get_double("sim.rk4_step_s", {0.0, 1.0});
   noise(p, sim);
+  sim.sensor_latency_ticks =
+      static_cast<int>(p.get_int("sim.noise.latency_ticks", 0, sim::SimConfig::kMaxSensorLatencyTicks));
   const sim::InitialPose standing = pose(p, "sim.poses.standing", out.model, map, sim.terrain);
   const sim::InitialPose resting = pose(p, "sim.poses.resting", out.model, map, sim.terrain);
   c.standing_q_rad = standing.q_rad;

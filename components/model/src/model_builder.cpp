@@ -263,4 +263,10 @@ Model ModelBuilder::build(const TreeSpec& tree, const BuildOptions& options) {
   return model;
 }
 
+void ModelBuilder::set_body_inertia(Model& model, int body, const SpatialInertia& inertia) {
+  SpatialInertia& current = model.bodies_[static_cast<std::size_t>(body)].inertia;
+  model.total_mass_ += inertia.mass() - current.mass();
+  current = inertia;
+}
+
 }  // namespace groove::model::detail

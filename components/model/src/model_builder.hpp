@@ -59,6 +59,8 @@ struct BuildOptions {
 struct ModelBuilder {
   // Throws std::runtime_error("<element>: <problem>").
   static Model build(const TreeSpec& tree, const BuildOptions& options);
+  // Replaces a body's inertia, keeping total_mass() the sum of the bodies' masses (mass_edit.hpp).
+  static void set_body_inertia(Model& model, int body, const SpatialInertia& inertia);
 };
 
 }  // namespace groove::model::detail

@@ -31,12 +31,18 @@ void ActuatorConfig::validate() const {
     if (!(viscous_friction_Nm_s_rad[j] >= 0.0) || !std::isfinite(viscous_friction_Nm_s_rad[j])) {
       reject("viscous_friction_Nm_s_rad", j, viscous_friction_Nm_s_rad[j], "must be finite and >= 0");
     }
+    if (!(coulomb_friction_Nm[j] >= 0.0) || !std::isfinite(coulomb_friction_Nm[j])) {
+      reject("coulomb_friction_Nm", j, coulomb_friction_Nm[j], "must be finite and >= 0");
+    }
   }
   if (!(stop_stiffness_Nm_rad > 0.0) || !std::isfinite(stop_stiffness_Nm_rad)) {
     reject("stop_stiffness_Nm_rad", -1, stop_stiffness_Nm_rad, "must be finite and > 0");
   }
   if (!(stop_damping_Nm_s_rad >= 0.0) || !std::isfinite(stop_damping_Nm_s_rad)) {
     reject("stop_damping_Nm_s_rad", -1, stop_damping_Nm_s_rad, "must be finite and >= 0");
+  }
+  if (!(coulomb_velocity_scale_rad_s > 0.0) || !std::isfinite(coulomb_velocity_scale_rad_s)) {
+    reject("coulomb_velocity_scale_rad_s", -1, coulomb_velocity_scale_rad_s, "must be finite and > 0");
   }
   if (!(lag_time_constant_s >= 0.0) || !std::isfinite(lag_time_constant_s)) {
     reject("lag_time_constant_s", -1, lag_time_constant_s, "must be finite and >= 0 (0: no lag)");
@@ -87,7 +93,9 @@ void ActuatorModel::joint_torque(double t, const JointVector& q_rad, const Joint
   JointVector stop;
   stop_torque(q_rad, qd_rad_s, stop);
   actuator_torque(t, tau_Nm);
-  tau_Nm += stop - config_.viscous_friction_Nm_s_rad.cwiseProduct(qd_rad_s);
+  const JointVector coulomb_Nm =
+      config_.coulomb_friction_Nm.cwiseProduct((qd_rad_s / config_.coulomb_velocity_scale_rad_s).array().tanh().matrix());
+  tau_Nm += stop - config_.viscous_friction_Nm_s_rad.cwiseProduct(qd_rad_s) - coulomb_Nm;
 }
 
 }  // namespace groove::sim

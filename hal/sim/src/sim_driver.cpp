@@ -14,6 +14,7 @@
 #include "groove/model/centroidal.hpp"
 #include "groove/model/configuration.hpp"
 #include "groove/model/kinematics.hpp"
+#include "groove/model/mass_edit.hpp"
 
 namespace groove::sim {
 
@@ -64,9 +65,41 @@ void PlantTolerances::validate() const {
   }
 }
 
+void ModelMismatch::validate() const {
+  if (!(mass_scale > 0.0) || !std::isfinite(mass_scale)) {
+    reject("ModelMismatch.mass_scale", mass_scale, "must be finite and > 0");
+  }
+  if (!(payload_mass_kg >= 0.0) || !std::isfinite(payload_mass_kg)) {
+    reject("ModelMismatch.payload_mass_kg", payload_mass_kg, "must be finite and >= 0");
+  }
+  if (!payload_com_offset_m.allFinite()) {
+    reject("ModelMismatch.payload_com_offset_m", payload_com_offset_m.norm(), "must be finite");
+  }
+}
+
+model::Model plant_model(const model::Model& model, const ModelMismatch& mismatch) {
+  mismatch.validate();
+  // Skipping the identities keeps the default plant bit-identical to the model (re-deriving an
+  // inertia about its CoM and back rounds).
+  model::Model plant = mismatch.mass_scale == 1.0 ? model : model::scale_masses(model, mismatch.mass_scale);
+  if (mismatch.payload_mass_kg == 0.0) return plant;
+  if (!plant.floating_base()) {
+    reject("ModelMismatch.payload_mass_kg", mismatch.payload_mass_kg,
+           "a payload needs a floating base to ride on (this model's base is fixed)");
+  }
+  const int base = plant.base_body();
+  const Eigen::Vector3d p_BP = plant.bodies()[static_cast<std::size_t>(base)].inertia.com() + mismatch.payload_com_offset_m;
+  return model::add_point_mass(std::move(plant), base, mismatch.payload_mass_kg, p_BP);
+}
+
 void SimConfig::validate() const {
   plant.validate();
+  mismatch.validate();
   tolerances.validate();
+  if (sensor_latency_ticks < 0 || sensor_latency_ticks > kMaxSensorLatencyTicks) {
+    reject("SimConfig.sensor_latency_ticks", sensor_latency_ticks,
+           ("must be in [0, " + std::to_string(kMaxSensorLatencyTicks) + "]").c_str());
+  }
   if (!(rk4_step_s >= 0.0) || !std::isfinite(rk4_step_s)) {
     reject("SimConfig.rk4_step_s", rk4_step_s, "must be finite and >= 0 (0: CVODE)");
   }
@@ -86,6 +119,7 @@ void SimConfig::validate() const {
 SimDriver::SimDriver(model::Model model, model::JointMapSpec joint_map, SimConfig config)
     : model_(std::move(model)), joint_map_(std::move(joint_map)), config_(std::move(config)) {
   config_.validate();
+  model_ = plant_model(model_, config_.mismatch);
   std::stable_sort(config_.disturbances.begin(), config_.disturbances.end(),
                    [](const ScheduledDisturbance& a, const ScheduledDisturbance& b) { return a.start_s < b.start_s; });
   for (const ScheduledDisturbance& d : config_.disturbances) {
@@ -143,6 +177,7 @@ driver::DriverStatus SimDriver::on_configure(const driver::DriverConfig& config)
   active_count_ = 0;
   next_scheduled_ = 0;
   truth_ = GroundTruth{};
+  samples_.assign(static_cast<std::size_t>(config_.sensor_latency_ticks) + 1, HalState{});
   return driver::DriverStatus::kOk;
 }
 
@@ -170,8 +205,11 @@ driver::DriverStatus SimDriver::on_read(HalState& state) noexcept {
   const Eigen::Map<const Eigen::VectorXd> q(x.data(), nq);
   const Eigen::Map<const Eigen::VectorXd> v(x.data() + nq, plant_->nv());
   const model::JointMap& joints = plant_->joint_map();
-  state.stamp_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
-  sensors_->measure_joints(joints.positions(q), joints.velocities(v), plant_->actuator_torque(), state);
+  // Measured into the ring; delivered below from the slot of tick max(k − L, 0), which until tick L
+  // is slot 0, tick 0's sample.
+  const std::uint64_t slots = samples_.size();
+  HalState& sample = samples_[ticks_ % slots];
+  sensors_->measure_joints(joints.positions(q), joints.velocities(v), plant_->actuator_torque(), sample);
 
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
@@ -182,8 +220,17 @@ driver::DriverStatus SimDriver::on_read(HalState& state) noexcept {
     a_B = plant_->accelerations().head<3>() + w_B.cross(v.head<3>());
   }
   const Eigen::Vector3d specific_force_B = a_B - q_WB.conjugate() * model_.gravity();
-  state.imu = sensors_->measure_imu(q_WB, w_B, specific_force_B);
-  state.has_contact_switches = false;
+  sample.imu = sensors_->measure_imu(q_WB, w_B, specific_force_B);
+  sample.has_contact_switches = false;
+
+  const HalState& delivered = samples_[(ticks_ >= slots - 1 ? ticks_ - (slots - 1) : 0) % slots];
+  state.q_rad = delivered.q_rad;
+  state.qd_rad_s = delivered.qd_rad_s;
+  state.tau_measured_Nm = delivered.tau_measured_Nm;
+  state.imu = delivered.imu;
+  state.has_contact_switches = delivered.has_contact_switches;
+  state.contact_switch = delivered.contact_switch;
+  state.stamp_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
   fill_ground_truth();
   return driver::DriverStatus::kOk;
 }

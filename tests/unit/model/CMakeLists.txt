@@ -7,6 +7,7 @@ groove_add_unit_test(model_test
     allocation_test.cpp
     cli_test.cpp
     hyq_test.cpp
+    mass_edit_test.cpp
     oracle_test.cpp
     properties_test.cpp
     sincos_test.cpp

@@ -1,5 +1,5 @@
-// Actuator model: saturation, the first-order lag against its analytic response, viscous
-// friction, one-sided joint-limit stops.
+// Actuator model: saturation, the first-order lag against its analytic response, viscous and
+// Coulomb friction, one-sided joint-limit stops.
 #include "groove/sim/actuator_model.hpp"
 
 #include <cmath>
@@ -105,6 +105,33 @@ TEST(ActuatorModel, JointTorqueAddsViscousFrictionAndStops) {
   EXPECT_NEAR(tau[4], 10.0 - 0.3, 1e-12);
 }
 
+// τ = −c tanh(q̇/ε): −c for a joint moving forwards, +c backwards (to 1e-12 once |q̇| ≥ 15 ε),
+// zero at rest, c tanh(1) at q̇ = ε; on top of the viscous part, per joint.
+TEST(ActuatorModel, CoulombFrictionOpposesTheMotion) {
+  ActuatorConfig c = config();
+  c.viscous_friction_Nm_s_rad.setConstant(0.1);
+  c.coulomb_friction_Nm.setConstant(3.0);
+  c.coulomb_friction_Nm[5] = 0.0;
+  c.coulomb_velocity_scale_rad_s = 0.02;
+  ActuatorModel act(c);
+  act.set_command(0.0, JointVector::Zero());
+  JointVector qd = JointVector::Zero();
+  qd[0] = 0.5;
+  qd[1] = -0.5;
+  qd[2] = 0.02;
+  qd[3] = -1e-9;
+  qd[5] = 0.5;
+  JointVector tau;
+  act.joint_torque(0.0, JointVector::Zero(), qd, tau);
+  EXPECT_NEAR(tau[0], -3.0 - 0.05, 1e-12);
+  EXPECT_NEAR(tau[1], 3.0 + 0.05, 1e-12);
+  EXPECT_NEAR(tau[2], -3.0 * std::tanh(1.0) - 0.002, 1e-12);
+  EXPECT_GT(tau[3], 0.0) << "opposes even a tiny backward motion";
+  EXPECT_LT(tau[3], 1e-6);
+  EXPECT_EQ(tau[4], 0.0) << "at rest";
+  EXPECT_NEAR(tau[5], -0.05, 1e-12) << "c = 0 on this joint: viscous only";
+}
+
 TEST(ActuatorModel, StopsOnlyEverPushBackIntoTheRange) {
   ActuatorModel act(config());
   JointVector tau;
@@ -135,11 +162,23 @@ TEST(ActuatorModel, ConfigIsValidated) {
   c = config();
   c.viscous_friction_Nm_s_rad[3] = -1.0;
   EXPECT_THROW(ActuatorModel{c}, std::invalid_argument);
+  c = config();
+  c.coulomb_friction_Nm[7] = -0.5;
+  try {
+    ActuatorModel{c};
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("coulomb_friction_Nm[7] = -0.5"), std::string::npos) << e.what();
+  }
+  c = config();
+  c.coulomb_velocity_scale_rad_s = 0.0;
+  EXPECT_THROW(ActuatorModel{c}, std::invalid_argument);
 }
 
 TEST(ActuatorModel, PerStepCallsDoNotAllocate) {
   ActuatorConfig c = config();
   c.lag_time_constant_s = 0.002;
+  c.coulomb_friction_Nm.setConstant(1.0);
   ActuatorModel act(c);
   JointVector tau;
   JointVector q = JointVector::Constant(0.99);
@@ -147,7 +186,7 @@ TEST(ActuatorModel, PerStepCallsDoNotAllocate) {
   for (int k = 0; k < 1000; ++k) {
     act.set_command(k * 1e-3, JointVector::Constant(0.1 * k));
     q[0] = 0.99 + 1e-5 * k;
-    act.joint_torque(k * 1e-3 + 5e-4, q, JointVector::Zero(), tau);
+    act.joint_torque(k * 1e-3 + 5e-4, q, JointVector::Constant(1e-3 * k), tau);
   }
   EXPECT_EQ(allocations.count(), 0u);
 }

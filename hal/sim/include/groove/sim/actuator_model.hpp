@@ -9,7 +9,14 @@
 //                 τ_act(t) = sat(τ_cmd) + (τ_act(t_k) − sat(τ_cmd)) e^{−(t − t_k)/T}
 //             so the lag adds no ODE state and is exact at any integrator step. This is what the
 //             joint torque sensor measures.
-//   τ_joint   τ_act − b q̇ (viscous joint friction, URDF <dynamics damping>) + τ_stop(q, q̇)
+//   τ_joint   τ_act − b q̇ (viscous joint friction, URDF <dynamics damping>)
+//             − c tanh(q̇ / ε) (Coulomb joint friction, regularised) + τ_stop(q, q̇)
+//   Coulomb   c opposes the motion: ≥ 99 % of c once |q̇| > 2.65 ε; below, a steep viscous
+//             friction of slope c / ε. The plant is integrated by CVODE, whose error test and Newton
+//             iteration need a right-hand side continuous in q̇: a sign(q̇) jump would make it
+//             restart at every velocity reversal. The price: a joint held against a static load
+//             τ < c does not stick but creeps at q̇ = ε artanh(τ / c) (3 mrad/s at τ = c/3 for the
+//             default ε = 0.01 rad/s, far below a crawl's joint rates of 0.1–1 rad/s).
 //   τ_stop    a stiff spring-damper beyond a hard position limit, one-sided: beyond q_max,
 //             τ_stop = min(0, −k_s (q − q_max) − d_s q̇); beyond q_min,
 //             τ_stop = max(0, −k_s (q − q_min) − d_s q̇); zero inside the range. It only ever
@@ -33,6 +40,8 @@ struct ActuatorConfig {
   double stop_damping_Nm_s_rad = kUnset;                  // d_s ≥ 0
   // Optional effects, off by default.
   JointVector viscous_friction_Nm_s_rad{JointVector::Zero()};  // b ≥ 0
+  JointVector coulomb_friction_Nm{JointVector::Zero()};        // c ≥ 0
+  double coulomb_velocity_scale_rad_s = 0.01;                   // ε > 0, the tanh's velocity scale
   double lag_time_constant_s = 0.0;                             // T ≥ 0; 0: no lag
 
   // Throws std::invalid_argument naming the field, joint and value.

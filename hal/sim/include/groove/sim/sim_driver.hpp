@@ -11,6 +11,9 @@
 //   read(HalState&) the sample of the current tick t_k = k · period: encoders, actuator torques
 //                   (joint torque sensors) and the IMU, each through the SensorModel; stamp_ns =
 //                   t_k in ns (simulated time). Also updates ground_truth(). tick is the caller's.
+//                   With sensor_latency_ticks = L > 0 the sample delivered at tick k is the one
+//                   measured at tick max(k − L, 0) (sensor latency), still stamped t_k: it is the
+//                   reading available at t_k. ground_truth() is never delayed.
 //   write(cmd)      holds cmd.tau_Nm as the actuator command over [t_k, t_k + period] and
 //                   advances the plant to t_k + period, so time passes in write(): the next
 //                   read() is the next tick's sample. A loop that calls read(), computes,
@@ -28,6 +31,9 @@
 // in world axes, for a duration; from the SimConfig schedule (start times) or added at run time
 // (add_disturbance(): from the next write() on). The lever arm from the body origin to the link
 // frame is taken at the start of each tick and the wrench held over the tick.
+//
+// Plant mismatch: the plant's model is the given one (the URDF the controllers use too) with
+// ModelMismatch applied (plant_model()); ground_truth()'s CoM is the plant's.
 //
 // read(), write() and add_disturbance() are allocation-free and exception-free.
 
@@ -80,8 +86,28 @@ struct PlantTolerances {
   void validate() const;    // throws std::invalid_argument naming the field
 };
 
+// How the simulated robot differs from the model it is built from (which the controllers use and
+// are not told about). Defaults: no difference.
+struct ModelMismatch {
+  double mass_scale = 1.0;        // > 0: every body's mass and rotational inertia about its CoM × this
+  double payload_mass_kg = 0.0;   // ≥ 0: a point mass rigidly fixed to the base body
+  // The payload's position in the base frame relative to the base body's CoM (the trunk and the
+  // links fixed to it), m.
+  Eigen::Vector3d payload_com_offset_m{Eigen::Vector3d::Zero()};
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// `model` with every mass scaled, then the payload added (not scaled): total mass
+// mass_scale · m + payload_mass_kg. The defaults return `model` unchanged (bit for bit). Throws
+// std::invalid_argument for a payload on a fixed-base model.
+model::Model plant_model(const model::Model& model, const ModelMismatch& mismatch);
+
 struct SimConfig {
+  static constexpr int kMaxSensorLatencyTicks = 1000;
+
   PlantConfig plant;
+  ModelMismatch mismatch;
   Terrain terrain;
   CvodeConfig integrator;    // method and solver settings; rel_tol and abs_tols come from tolerances
   PlantTolerances tolerances;
@@ -89,6 +115,8 @@ struct SimConfig {
   JointSensorNoise joint_noise;
   ImuNoise imu_noise;
   std::uint64_t seed = 1;
+  // hal/state delivered this many ticks after it was measured, 0 .. kMaxSensorLatencyTicks.
+  int sensor_latency_ticks = 0;
   InitialPose initial_pose;
   std::vector<ScheduledDisturbance> disturbances;
 
@@ -107,7 +135,8 @@ class SimDriver final : public driver::RobotDriver {
  public:
   static constexpr std::size_t kMaxActiveDisturbances = 16;
 
-  // Validates the config (std::invalid_argument); the plant is built in configure().
+  // Validates the config (std::invalid_argument); the plant is built in configure() from
+  // plant_model(model, config.mismatch).
   SimDriver(model::Model model, model::JointMapSpec joint_map, SimConfig config);
   ~SimDriver() override;
 
@@ -145,7 +174,7 @@ class SimDriver final : public driver::RobotDriver {
   void update_wrenches(double t_s) noexcept;
   void fill_ground_truth() noexcept;
 
-  model::Model model_;
+  model::Model model_;   // the plant's (plant_model())
   model::JointMapSpec joint_map_;
   SimConfig config_;
   double period_s_ = 0.0;
@@ -154,6 +183,8 @@ class SimDriver final : public driver::RobotDriver {
   std::unique_ptr<SensorModel> sensors_;
   std::vector<double> u_;
   std::uint64_t ticks_ = 0;
+  // Sensor latency: the samples of the last L + 1 ticks, the one of tick k in slot k mod (L + 1).
+  std::vector<HalState> samples_;
   std::array<ActiveDisturbance, kMaxActiveDisturbances> active_{};
   std::size_t active_count_ = 0;
   std::size_t next_scheduled_ = 0;   // config_.disturbances sorted by start time at configure
