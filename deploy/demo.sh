@@ -37,20 +37,35 @@ import json, sys
 out = sys.argv[1]
 verdict = json.load(open(f"{out}/scenario.json"))
 s = json.load(open(f"{out}/summary.json"))
+verdict_settle = s['report']['settle_s']
 print(f"demo: summary ({out}/summary.json)")
 print(f"  walked {s['distance_m']:.3f} m in {s['crawl_time_s']:.1f} s of crawl ({s['average_speed_m_s']:.4f} m/s), "
       f"{s['steps']} steps; sim {s['sim_time_s']:.1f} s, wall {verdict['wall_time_s']:.1f} s; fell: {s['fell']}")
-print(f"  stance-foot slip: max {s['max_stance_slip_m'] * 1e3:.2f} mm per stance phase ({s['stance_phases']} phases)")
-print(f"  desired GRFs inside the controller's pyramids: {s['grf_inside_percent']:.2f} % of {s['grf_ticks']} ticks; "
-      f"smallest margin {s['min_friction_margin_N']:.2f} N")
+print(f"  stance-foot slip: max {s['max_stance_slip_m'] * 1e3:.2f} mm per stance phase after {verdict_settle} s "
+      f"({s['stance_phases']} phases); from the first touch-down {s['max_stance_slip_from_touchdown_m'] * 1e3:.2f} mm; "
+      f"start-up slide {s['settle_slip_m'] * 1e3:.2f} mm ({s['settle_slip_foot']}); "
+      f"longest stance drift path {s['max_stance_drift_path_m'] * 1e3:.2f} mm ({s['max_drift_foot']})")
+print(f"  actual stance forces (ground truth, true normals): {s['actual_grf_in_controller_cone_percent']:.2f} % inside the "
+      f"controller's cone (mu {s['mu_controller_min']:g}), {s['actual_grf_in_true_cone_percent']:.2f} % inside the true cone "
+      f"(mu {s['mu_true_min']:g}); largest |f_t|/f_n {s['max_actual_friction_ratio']:.3f} "
+      f"({s['max_actual_friction_ratio_foot']} at {s['max_actual_friction_ratio_at_s']:.1f} s)")
+print(f"  desired forces in the same cones: {s['desired_grf_in_controller_cone_percent']:.2f} % / "
+      f"{s['desired_grf_in_true_cone_percent']:.2f} %, largest |f_t|/f_n {s['max_desired_friction_ratio']:.3f}; "
+      f"inside the controller's own pyramids {s['grf_inside_percent']:.2f} % of {s['grf_ticks']} ticks (by construction)")
+rms = ", ".join(f"{leg} {max(v):.1f}" for leg, v in s['force_error_rms_N'].items())
+print(f"  force tracking (Fig. 3), largest axis RMS of actual - desired per foot [N]: {rms}")
 print(f"  CoM tracking: max {s['max_com_error_m'] * 1e3:.1f} mm, RMS {s['rms_com_error_m'] * 1e3:.2f} mm; "
       f"orientation: max {s['max_orientation_error_deg']:.2f} deg")
 if s['has_estimator']:
     print(f"  estimator vs ground truth: velocity RMSE {s['velocity_rmse_m_s']:.4f} m/s, height {s['max_height_error_m'] * 1e3:.1f} mm, "
           f"roll/pitch {s['max_roll_pitch_error_deg']:.3f} deg, drift {s['horizontal_drift_m'] * 1e3:.1f} mm ({s['horizontal_drift_percent']:.2f} %)")
-print(f"  feedback ratio {100 * s['feedback_ratio']:.1f} % (the paper: < 18 %)")
+legs = ", ".join(f"{leg} {100 * v:.1f} %" for leg, v in s['feedback_ratio_per_leg'].items())
+print(f"  feedback ratio {100 * s['feedback_ratio']:.1f} % (joint PD {100 * s['joint_feedback_ratio']:.1f} %, swing-leg "
+      f"impedance {100 * s['swing_feedback_ratio']:.1f} %; per leg {legs}; the paper: < 18 % on the real robot)")
 q, l = s['qp_solve_time_us'], s['latency_hal_state_to_wbc_command_us']
 print(f"  QP solve median {q['median']:.1f} us, p99 {q['p99']:.1f} us; hal/state -> wbc/command median {l['median']:.0f} us, p99 {l['p99']:.0f} us")
 print(f"  verdict: {'every limit holds' if verdict['passed'] else 'FAILED: ' + '; '.join(verdict['violations'])} (run ended: {verdict['end']})")
+for warning in verdict.get('warnings', []):
+    print(f"  warning (a failing limit from Step 14 on): {warning}")
 print(f"demo: plots and report: {out}/report.html")
 EOF

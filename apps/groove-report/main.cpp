@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,8 @@ constexpr std::uint64_t kInvalidLogLimit = 5;  // per topic; the rest are counte
 struct Options {
   fs::path input;
   fs::path out;
-  double mu_true = 0.7;
-  double mu_controller = 0.5;
   evaluation::EvaluationConfig evaluation;
+  bool rate_given = false;  // else the rate is read off the recording
   std::uint64_t stride = 1;
 };
 
@@ -63,8 +63,7 @@ Options parse(const runtime::CommandLine& cl) {
   o.input = cl.positionals()[0];
   if (!fs::is_regular_file(o.input)) throw std::runtime_error(o.input.string() + ": no such file");
   o.out = cl.value("out") ? fs::path(*cl.value("out")) : fs::absolute(o.input).parent_path();
-  o.mu_true = number_option(cl, "mu-true", o.mu_true, 0.0, 10.0);
-  o.mu_controller = number_option(cl, "mu-controller", o.mu_controller, 0.0, 10.0);
+  o.rate_given = cl.has("rate");
   o.evaluation.rate_hz = number_option(cl, "rate", o.evaluation.rate_hz, 1.0, 1e5);
   o.evaluation.settle_s = number_option(cl, "settle-s", o.evaluation.settle_s, 0.0, 1e6);
   const double stride = number_option(cl, "stride", 1.0, 1.0, 1e6);
@@ -72,6 +71,33 @@ Options parse(const runtime::CommandLine& cl) {
   o.stride = static_cast<std::uint64_t>(stride);
   return o;
 }
+
+// The HAL rate of a recorded run from its hal/state stamps, which are on the bridge's clock (tick ·
+// period in lockstep, the wall clock in real time): the mean period from the first to the last
+// sample, to the microsecond. Nothing with fewer than two ticks.
+class RateSink final : public report::SampleSink {
+ public:
+  void on_hal(const HalState& hal, std::int64_t) override {
+    if (!first_) first_ = hal;
+    last_ = hal;
+  }
+  void on_truth(const GroundTruth&) override {}
+  void on_reference(const PlannerReference&) override {}
+  void on_grf(const GrfReport&) override {}
+  void on_estimate(const BaseState&) override {}
+  void on_command(const JointCommand&, std::int64_t) override {}
+  void on_invalid(std::string_view, std::string_view) override {}
+
+  std::optional<double> rate_hz() const {
+    if (!first_ || last_.tick <= first_->tick || last_.stamp_ns <= first_->stamp_ns) return std::nullopt;
+    const double period_ns = static_cast<double>(last_.stamp_ns - first_->stamp_ns) / static_cast<double>(last_.tick - first_->tick);
+    return 1e9 / (std::round(period_ns / 1e3) * 1e3);
+  }
+
+ private:
+  std::optional<HalState> first_;
+  HalState last_;
+};
 
 // Feeds the evaluator and the time series; counts and reports invalid samples.
 class ReportSink final : public report::SampleSink {
@@ -131,8 +157,6 @@ std::string summary_json(const evaluation::Summary& summary, const Options& o, c
   report += "    \"input\": " + json_string(o.input.filename().string()) + ",\n";
   report += "    \"rate_hz\": " + fixed(o.evaluation.rate_hz, 3) + ",\n";
   report += "    \"settle_s\": " + fixed(o.evaluation.settle_s, 3) + ",\n";
-  report += "    \"mu_controller\": " + fixed(o.mu_controller, 3) + ",\n";
-  report += "    \"mu_true\": " + fixed(o.mu_true, 3) + ",\n";
   report += "    \"recording_wall_time_s\": " + fixed(wall_s, 3) + ",\n";
   report += "    \"real_time_factor\": " + fixed(wall_s > 0.0 ? summary.sim_time_s / wall_s : 0.0, 4) + ",\n";
   report += "    \"messages\": {" + messages + "},\n";
@@ -157,8 +181,7 @@ void write_file(const fs::path& path, const std::string& text) {
 void run_plots(const Options& o, const fs::path& summary_path) {
   const fs::path script = fs::canonical("/proc/self/exe").parent_path() / kPlotsScript;
   if (access(script.c_str(), X_OK) != 0) throw std::runtime_error(script.string() + ": plots script not found");
-  std::vector<std::string> args = {script.string(), o.out.string(), "--summary", summary_path.string(),
-                                   "--mu-controller", fixed(o.mu_controller, 6), "--mu-true", fixed(o.mu_true, 6)};
+  std::vector<std::string> args = {script.string(), o.out.string(), "--summary", summary_path.string()};
   std::vector<char*> argv;
   for (auto& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
@@ -183,10 +206,18 @@ void run_plots(const Options& o, const fs::path& summary_path) {
 }
 
 int report_main(const runtime::CommandLine& cl) {
-  const Options o = parse(cl);
+  Options o = parse(cl);
   mcap::Reader reader(o.input.string());
   report::check_topics(reader);
   fs::create_directories(o.out);
+  if (!o.rate_given) {
+    mcap::Reader rate_reader(o.input.string());
+    RateSink rate_sink;
+    report::read_recording(rate_reader, rate_sink);
+    if (const auto rate = rate_sink.rate_hz()) o.evaluation.rate_hz = *rate;
+    GROOVE_LOG_INFO("HAL rate %.3f Hz (%s)", o.evaluation.rate_hz,
+                    rate_sink.rate_hz() ? "from the hal/state stamps of the recording" : "default: too few hal/state samples");
+  }
 
   // The evaluator keeps a few hundred samples per stream: on the heap.
   auto evaluator = std::make_unique<evaluation::RunEvaluator>(o.evaluation);
@@ -204,11 +235,15 @@ int report_main(const runtime::CommandLine& cl) {
   const fs::path summary_path = o.out / "summary.json";
   write_file(summary_path, summary_json(s, o, contents));
   GROOVE_LOG_INFO("%s: %llu ticks, %.3f s sim; fell %s; distance %.3f m; max stance slip %.2f mm (%s); GRFs inside "
-                  "the pyramids %.2f %% (min margin %.2f N); max CoM error %.2f mm; feedback ratio %.1f %%; QP median "
+                  "the pyramids %.2f %% (min margin %.2f N); actual loaded stance forces inside the controller's cone %.2f %%, "
+                  "inside the true cone %.2f %%, largest |f_t|/f_n %.3f; slip from touch-down %.2f mm; max CoM error "
+                  "%.2f mm; feedback ratio %.1f %%; QP median "
                   "%.1f us, p99 %.1f us; hal/state -> wbc/command latency median %.1f us, p99 %.1f us",
                   o.input.filename().c_str(), static_cast<unsigned long long>(s.ticks), s.sim_time_s,
                   s.fell ? "yes" : "no", s.distance_m, s.max_stance_slip_m * 1e3, s.max_slip_foot.c_str(),
-                  s.grf_inside_percent, s.min_friction_margin_N, s.max_com_error_m * 1e3, 100.0 * s.feedback_ratio,
+                  s.grf_inside_percent, s.min_friction_margin_N, s.actual_grf.in_controller_cone_percent,
+                  s.actual_grf.in_true_cone_percent, s.actual_grf.max_friction_ratio,
+                  s.max_stance_slip_from_touchdown_m * 1e3, s.max_com_error_m * 1e3, 100.0 * s.feedback_ratio,
                   s.qp_solve_time_us.median, s.qp_solve_time_us.p99, s.latency_us.median, s.latency_us.p99);
 
   run_plots(o, summary_path);
@@ -222,13 +257,11 @@ int main(int argc, char** argv) {
   using groove::runtime::OptionKind;
   return groove::runtime::run_main(
       "groove-report", argc, argv,
-      "groove-report FILE.mcap [--out DIR] [--mu-true X] [--mu-controller X] [--rate HZ] [--settle-s S] [--stride N]\n"
+      "groove-report FILE.mcap [--out DIR] [--rate HZ] [--settle-s S] [--stride N]\n"
       "  Judges a recorded simulated run (topics sim/ground_truth, planner/reference, wbc/grf, wbc/command, hal/state;\n"
       "  estimator/state when present) and writes summary.json, CSV time series, PNG plots and report.html into DIR.",
       {{"out", OptionKind::kValue, "output folder (default: the recording's folder)"},
-       {"mu-true", OptionKind::kValue, "terrain friction coefficient, drawn as a friction cone in Fig. 4 (0.7)"},
-       {"mu-controller", OptionKind::kValue, "the controller's friction coefficient, drawn in Fig. 4 (0.5)"},
-       {"rate", OptionKind::kValue, "HAL tick rate of the recorded run, Hz (1000)"},
+       {"rate", OptionKind::kValue, "HAL tick rate of the recorded run, Hz (default: from its hal/state stamps)"},
        {"settle-s", OptionKind::kValue, "sim time after which the figures are judged, s (1)"},
        {"stride", OptionKind::kValue, "write every N-th tick to the plotted CSV files (1; qp.csv is never decimated)"}},
       report_main);

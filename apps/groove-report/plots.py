@@ -73,7 +73,13 @@ def fig3_lf_force(forces, out_dir):
     return save(fig, out_dir, "fig3_lf_contact_force.png")
 
 
-def fig4_force_distribution(forces, settle_s, mu_controller, mu_true, out_dir):
+def run_mu(values):
+    """The μ a column of forces.csv gives over the rows where it is known (NaN: none known)."""
+    known = values[np.isfinite(values)]
+    return float(np.median(known)) if known.size else float("nan")
+
+
+def fig4_force_distribution(forces, settle_s, out_dir):
     judged = (forces["t_s"] >= settle_s) & (forces["qp_status"] != QP_NOT_SOLVED)
     fig, axes = plt.subplots(2, 2, figsize=(10, 8.5), constrained_layout=True)
     for ax, leg in zip(axes.flat, LEGS):  # LF RF in front, LH RH behind, as seen from above
@@ -82,6 +88,10 @@ def fig4_force_distribution(forces, settle_s, mu_controller, mu_true, out_dir):
         des_t, des_n = forces[f"{leg}_des_tangential_N"][stance], forces[f"{leg}_des_normal_N"][stance]
         act_t, act_n = forces[f"{leg}_act_tangential_N"][actual], forces[f"{leg}_act_normal_N"][actual]
         top = max([1.0] + [float(np.nanmax(v)) for v in (des_n, act_n) if v.size and np.isfinite(v).any()]) * 1.15
+        # The run's own μ of this foot: the planner's (what the controller respects) and the
+        # surface's, from the recording.
+        mu_controller = run_mu(forces[f"{leg}_mu_controller"][stance])
+        mu_true = run_mu(forces[f"{leg}_mu_true"][actual])
         ax.scatter(des_t, des_n, s=6, color="black", alpha=0.5, linewidths=0, label="desired (wbc/grf)")
         ax.scatter(act_t, act_n, s=6, color=ACTUAL, alpha=0.5, linewidths=0, label="actual (sim/ground_truth)")
         normal = np.array([0.0, top])
@@ -89,14 +99,14 @@ def fig4_force_distribution(forces, settle_s, mu_controller, mu_true, out_dir):
                 label=f"friction cone, controller $\\mu$ = {mu_controller:g}")
         ax.plot(mu_true * normal, normal, color="tab:green", linewidth=1.5,
                 label=f"friction cone, true $\\mu$ = {mu_true:g}")
-        ax.set_xlim(0.0, max(mu_controller, mu_true) * top * 1.2)
+        ax.set_xlim(0.0, np.nanmax([mu_controller, mu_true, 0.5]) * top * 1.2)
         ax.set_ylim(0.0, top)
         ax.set_title(f"{leg} foot ({actual.sum()} stance ticks)")
         ax.set_xlabel(r"tangential force $\|f_t\|$ [N]")
         ax.set_ylabel(r"normal force $f_n$ [N]")
         ax.grid(True, alpha=0.3)
     axes[0, 0].legend(loc="lower right", fontsize=8, markerscale=3)
-    fig.suptitle(f"Fig. 4: contact forces along the terrain normal vs their tangential norm (t ≥ {settle_s:g} s)")
+    fig.suptitle(f"Fig. 4: contact forces along the true terrain normal vs their tangential norm (t ≥ {settle_s:g} s)")
     return save(fig, out_dir, "fig4_force_distribution.png")
 
 
@@ -183,15 +193,44 @@ CAPTIONS = {
     "fig3_lf_contact_force.png": "Fig. 3 — Cartesian components of the contact force of the left front foot: "
                                  "desired by the GRF optimisation (red) and actual, from the simulator (blue).",
     "fig4_force_distribution.png": "Fig. 4 — Distribution of the contact forces at the four feet: the force along the "
-                                   "planner's terrain normal against the norm of its tangential part, desired (black) "
-                                   "and actual (blue). Red: the friction cone of the controller's μ; green: the "
-                                   "terrain's true μ. The controller's square pyramid touches the red cone at its "
+                                   "true normal of the surface each foot presses on against the norm of its tangential "
+                                   "part, desired (black) and actual (blue). Red: the friction cone of the μ the "
+                                   "controller respected in this run (planner/reference); green: the surface's true μ "
+                                   "(sim/ground_truth). The controller's square pyramid touches the red cone at its "
                                    "faces and reaches √2 μ at its corners.",
     "com_tracking.png": "CoM reference of the planner (red, dashed) and actual CoM (blue).",
     "qp_solve_time.png": "Wall-clock solve time of the GRF QP per control tick.",
     "estimator.png": "Base position and linear velocity: state estimator (orange, dashed, once converged) against "
                      "ground truth (blue).",
 }
+
+
+def honest_figures(summary):
+    """The paper's claims measured against ground truth, first on the page (definitions in run_evaluator.hpp)."""
+    s = summary
+    if "actual_grf_in_controller_cone_percent" not in s:
+        return []
+    rows = [
+        ("actual stance forces inside the controller's cone (μ {:.2f})".format(s["mu_controller_min"]),
+         "{:.2f} % of {} loaded contacts".format(s["actual_grf_in_controller_cone_percent"], s["actual_grf_contacts"])),
+        ("actual stance forces inside the true cone (μ {:.2f})".format(s["mu_true_min"]),
+         "{:.2f} %".format(s["actual_grf_in_true_cone_percent"])),
+        ("largest actual |f_t|/f_n", "{:.3f} ({} at {:.2f} s)".format(
+            s["max_actual_friction_ratio"], s["max_actual_friction_ratio_foot"], s["max_actual_friction_ratio_at_s"])),
+        ("desired forces inside the controller's / true cone", "{:.2f} % / {:.2f} %, largest |f_t|/f_n {:.3f}".format(
+            s["desired_grf_in_controller_cone_percent"], s["desired_grf_in_true_cone_percent"],
+            s["max_desired_friction_ratio"])),
+        ("stance slip from the first touch-down (net, per phase)", "{:.2f} mm".format(
+            1e3 * s["max_stance_slip_from_touchdown_m"])),
+        ("start-up slide (until settle_s)", "{:.2f} mm ({})".format(1e3 * s["settle_slip_m"], s["settle_slip_foot"])),
+        ("longest contact-point path in stance", "{:.2f} mm ({})".format(
+            1e3 * s["max_stance_drift_path_m"], s["max_drift_foot"])),
+        ("feedback ratio (joint PD + swing impedance)", "{:.1f} % (joint PD {:.1f} %, swing {:.1f} %; the paper: < 18 %)".format(
+            100 * s["feedback_ratio"], 100 * s["joint_feedback_ratio"], 100 * s["swing_feedback_ratio"])),
+    ]
+    parts = ["<h2>Honest figures (against the simulator's ground truth)</h2>", "<table>"]
+    parts += [f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>" for k, v in rows]
+    return parts + ["</table>"]
 
 
 def write_html(summary, summary_path, images, out_dir):
@@ -208,6 +247,7 @@ def write_html(summary, summary_path, images, out_dir):
         f"<h1>groove run report: {html.escape(str(report.get('input', '')))}</h1>",
         "<p>Figures are defined in components/evaluation/include/groove/evaluation/run_evaluator.hpp; "
         "the plotted series are the CSV files beside this page.</p>",
+        *honest_figures(summary),
         "<h2>Summary</h2>",
         "<table>",
     ]
@@ -229,8 +269,6 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("dir", help="folder with groove-report's CSV files; the plots and report.html go here too")
     parser.add_argument("--summary", help="summary.json (default: DIR/summary.json)")
-    parser.add_argument("--mu-controller", type=float, default=0.5, help="the controller's friction coefficient")
-    parser.add_argument("--mu-true", type=float, default=0.7, help="the terrain's friction coefficient")
     args = parser.parse_args()
 
     global np, plt
@@ -250,7 +288,7 @@ def main():
     forces = load(os.path.join(args.dir, "forces.csv"))
     images = [
         fig3_lf_force(forces, args.dir),
-        fig4_force_distribution(forces, settle_s, args.mu_controller, args.mu_true, args.dir),
+        fig4_force_distribution(forces, settle_s, args.dir),
         com_tracking(load(os.path.join(args.dir, "com.csv")), args.dir),
         qp_solve_time(load(os.path.join(args.dir, "qp.csv")), summary, settle_s, args.dir),
     ]

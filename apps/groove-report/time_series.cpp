@@ -48,7 +48,8 @@ TimeSeries::TimeSeries(const std::filesystem::path& dir, double rate_hz, std::ui
   forces_ = open("forces.csv", "t_s,tick,qp_status" +
                                    per_leg_columns({"stance", "contact", "des_x_N", "des_y_N", "des_z_N", "act_x_N",
                                                     "act_y_N", "act_z_N", "des_normal_N", "des_tangential_N",
-                                                    "act_normal_N", "act_tangential_N", "margin_N", "slip_speed_m_s"}));
+                                                    "act_normal_N", "act_tangential_N", "margin_N", "slip_speed_m_s",
+                                                    "n_x", "n_y", "n_z", "mu_true", "mu_controller"}));
   qp_ = open("qp.csv", "t_s,tick,qp_status,iterations,solve_time_us");
   // Written only when the recording has estimates: an older run's file must not stand in for them.
   std::filesystem::remove(dir_ / "estimator.csv");
@@ -140,18 +141,22 @@ void TimeSeries::write(std::uint64_t tick, const Row& row) {
       } else {
         put_nan(f, 3);
       }
-      if (row.reference) {
-        put_decomposed(f, row.grf->f_W[i], row.reference->n_W[i]);
+      // Along the true normal of the surface the foot presses on (the cone the physics has).
+      if (row.truth && row.truth->foot_contact[i]) {
+        put_decomposed(f, row.grf->f_W[i], row.truth->n_contact_W[i]);
+        put_decomposed(f, row.truth->f_W[i], row.truth->n_contact_W[i]);
       } else {
-        put_nan(f, 2);
-      }
-      if (row.reference && row.truth) {
-        put_decomposed(f, row.truth->f_W[i], row.reference->n_W[i]);
-      } else {
-        put_nan(f, 2);
+        put_nan(f, 4);
       }
       put(f, row.grf->friction_margin_N[i]);
       put(f, row.truth ? row.truth->v_slip_W[i].norm() : kNan);
+      if (row.truth && row.truth->foot_contact[i]) {
+        put(f, row.truth->n_contact_W[i]);
+        put(f, row.truth->mu_contact[i]);
+      } else {
+        put_nan(f, 4);
+      }
+      put(f, row.reference ? row.reference->mu[i] : kNan);
     }
     std::fputc('\n', f);
   }

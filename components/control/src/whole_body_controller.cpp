@@ -257,13 +257,16 @@ WbcStatus WholeBodyController::step(const HalState& hal, const BaseState& base, 
     Eigen::Vector3d tau_leg;
     if (reference.stance[i]) {
       tau_leg = g_leg_[i] - J_leg_[i].transpose() * f_W[i];
+      report.feedback_torque_Nm.segment<kJointsPerLeg>(index(leg) * kJointsPerLeg).setZero();
       report.friction_margin_N[i] =
           qp::friction_margin_N(task_.feet[i], f_W[i]);
     } else {
       const Eigen::Vector3d f_swing = config_.kp_swing.cwiseProduct(reference.p_WF[i] - p_WF[i]) +
                                       config_.kd_swing.cwiseProduct(reference.v_WF[i] - v_WF[i]);
-      tau_leg = g_leg_[i] + J_leg_[i].transpose() * f_swing;
+      const Eigen::Vector3d tau_impedance = J_leg_[i].transpose() * f_swing;
+      tau_leg = g_leg_[i] + tau_impedance;
       report.friction_margin_N[i] = 0.0;
+      report.feedback_torque_Nm.segment<kJointsPerLeg>(index(leg) * kJointsPerLeg) = tau_impedance;
     }
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const int slot = index(leg) * kJointsPerLeg + j;

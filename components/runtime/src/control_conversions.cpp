@@ -52,6 +52,7 @@ void to_msg(const GrfReport& in, msg::WbcGrf& out) {
   detail::to_array(in.achieved_wrench, out.achieved_wrench());
   out.joint_saturated(in.joint_saturated);
   out.holding_last_forces(in.holding_last_forces);
+  detail::to_array(in.feedback_torque_Nm, out.feedback_torque());
 }
 
 ConversionResult from_msg(const msg::WbcGrf& in, GrfReport& out) {
@@ -62,6 +63,7 @@ ConversionResult from_msg(const msg::WbcGrf& in, GrfReport& out) {
   check.finite(in.desired_wrench(), "desired_wrench");
   check.finite(in.achieved_wrench(), "achieved_wrench");
   check.finite(in.friction_margin(), "friction_margin");
+  check.finite(in.feedback_torque(), "feedback_torque");
   if (!check.ok()) return check.result();
   GrfReport report;
   report.tick = in.header().tick();
@@ -77,6 +79,7 @@ ConversionResult from_msg(const msg::WbcGrf& in, GrfReport& out) {
   report.achieved_wrench = detail::from_array(in.achieved_wrench());
   report.joint_saturated = in.joint_saturated();
   report.holding_last_forces = in.holding_last_forces();
+  report.feedback_torque_Nm = detail::from_array(in.feedback_torque());
   out = report;
   return {};
 }

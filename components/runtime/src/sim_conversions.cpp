@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "conversion_checks.hpp"
 
@@ -23,7 +24,9 @@ void to_msg(const GroundTruth& in, msg::GroundTruth& out) {
     detail::assign(out.foot_position()[leg], in.p_WF[leg]);
     detail::assign(out.foot_force()[leg], in.f_W[leg]);
     detail::assign(out.foot_slip_velocity()[leg], in.v_slip_W[leg]);
+    detail::assign(out.foot_contact_normal()[leg], in.n_contact_W[leg]);
   }
+  out.foot_contact_mu(in.mu_contact);
 }
 
 ConversionResult from_msg(const msg::GroundTruth& in, GroundTruth& out) {
@@ -37,6 +40,8 @@ ConversionResult from_msg(const msg::GroundTruth& in, GroundTruth& out) {
   check.finite(in.foot_position(), "foot_position");
   check.finite(in.foot_force(), "foot_force");
   check.finite(in.foot_slip_velocity(), "foot_slip_velocity");
+  check.finite(in.foot_contact_normal(), "foot_contact_normal");
+  check.in_range(in.foot_contact_mu(), 0.0, std::numeric_limits<double>::max(), "foot_contact_mu");
   if (!check.ok()) return check.result();
   GroundTruth truth;
   truth.tick = in.header().tick();
@@ -51,7 +56,9 @@ ConversionResult from_msg(const msg::GroundTruth& in, GroundTruth& out) {
     truth.p_WF[leg] = detail::from_msg(in.foot_position()[leg]);
     truth.f_W[leg] = detail::from_msg(in.foot_force()[leg]);
     truth.v_slip_W[leg] = detail::from_msg(in.foot_slip_velocity()[leg]);
+    truth.n_contact_W[leg] = detail::from_msg(in.foot_contact_normal()[leg]);
   }
+  truth.mu_contact = in.foot_contact_mu();
   out = truth;
   return {};
 }

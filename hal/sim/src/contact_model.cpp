@@ -141,6 +141,8 @@ void TerrainContactModel::evaluate(std::span<const SphereMotion> spheres, std::s
           most_load_N = pair.force.f_n_N;
           sphere.in_contact = true;
           sphere.v_slip_W = v_t;
+          sphere.n_W = surface.n_W;
+          sphere.mu = contact.mu;
         }
       } else {
         pair.force = evaluate_pair(params_, surface.mu, 0.0, 0.0, Eigen::Vector2d::Zero(), z_pair);

@@ -254,6 +254,8 @@ void SimDriver::fill_ground_truth() noexcept {
     truth_.foot_contact[i] = result.in_contact;
     truth_.f_W[i] = result.f_W;
     truth_.v_slip_W[i] = result.in_contact ? result.v_slip_W : Eigen::Vector3d::Zero();
+    truth_.n_contact_W[i] = result.n_W;
+    truth_.mu_contact[i] = result.mu;
     truth_.p_WF[i] = plant_->sphere_motions()[sphere].p_WC;
   }
   // Last: the CoM Jacobian overwrites the kinematics the accessors above were computed with.

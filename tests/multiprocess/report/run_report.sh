@@ -36,7 +36,7 @@ pids=()
 # The report, twice from the same file.
 "$bin/groove-report" stand.mcap --out run1 > report1.log 2>&1 || { cat report1.log; fail "groove-report failed"; }
 cat report1.log
-"$bin/groove-report" stand.mcap --out run2 --mu-true 0.7 --mu-controller 0.5 > report2.log 2>&1 ||
+"$bin/groove-report" stand.mcap --out run2 > report2.log 2>&1 ||
   { cat report2.log; fail "the second groove-report failed"; }
 cmp run1/summary.json run2/summary.json || fail "two reports of one recording differ"
 
@@ -62,6 +62,10 @@ checks = [
     ("latency", s["latency_hal_state_to_wbc_command_us"]["samples"] >= 0.8 * seconds * 1000
                 and s["latency_hal_state_to_wbc_command_us"]["median"] > 0),
     ("has_estimator", s["has_estimator"] is False),
+    # A stand on 50° walls of mu_true 0.7 under a controller of mu 0.5: every loaded contact judged.
+    ("actual_grf_contacts", s["actual_grf_contacts"] >= 4 * 0.8 * (seconds - 1.0) * 1000),
+    ("mu_controller_min", s["mu_controller_min"] == 0.5),
+    ("mu_true_min", abs(s["mu_true_min"] - 0.7) < 1e-9),
     ("report.input", s["report"]["input"] == "stand.mcap"),
     ("report.messages", all(s["report"]["messages"][t] > 0 for t in
                             ("sim/ground_truth", "planner/reference", "wbc/grf", "wbc/command", "hal/state"))),
@@ -95,5 +99,7 @@ grep -q "lacks topic(s) the report needs: sim/ground_truth, planner/reference, w
 # A Python without matplotlib (-S: no site packages) gets a clear message from the plots script.
 if /usr/bin/python3 -S "$bin/groove-report-plots.py" run2 > nompl.log 2>&1; then fail "plots without matplotlib"; fi
 grep -q "python3-matplotlib" nompl.log || { cat nompl.log; fail "unclear error without matplotlib"; }
-"$bin/groove-report" --help | grep -q -- "--mu-controller" || fail "--help does not list the options"
+"$bin/groove-report" --help | grep -q -- "--settle-s" || fail "--help does not list the options"
+# The cone figures recomputed from the CSV files, in Python, agree with the evaluator's.
+/usr/bin/python3 "$(dirname "$0")/cone_share_check.py" run1 || fail "the cone figures do not agree with the CSV"
 echo "PASS: groove-report judged the ${seconds} s stand like stand-check, wrote its plots and page, twice identically"

@@ -402,12 +402,19 @@ TEST(RunEvaluatorTorque, FeedbackRatioOfAHandMadeCommandWhateverTheArrivalOrder)
       JointCommand command = impedance_command(hal);
       if (k < 500) command.kp_Nm_rad *= 50.0;  // before settle_s: not judged
       if (command_first) run->add_command(command);
+      if (k % 3 == 0) run->add_grf(solved_grf(k));  // the third stream of the tick, before or after
       run->add_hal(hal);
+      if (k % 3 == 1) run->add_grf(solved_grf(k));
       if (!command_first) run->add_command(command);
+      if (k % 3 == 2) run->add_grf(solved_grf(k));
     }
     const Summary s = run->summary();
     EXPECT_EQ(s.feedback_ticks, 500u);
     EXPECT_NEAR(s.feedback_ratio, 1.0 / 11.0, 1e-12);
+    EXPECT_NEAR(s.joint_feedback_ratio, 1.0 / 11.0, 1e-12);
+    EXPECT_EQ(s.swing_feedback_ratio, 0.0);
+    // LF and RF (joints 0..5) carry all the feedback, 2 N m per joint: 6 / (30 + 6) per leg.
+    for (std::size_t leg = 0; leg < kNumLegs; ++leg) EXPECT_NEAR(s.feedback_ratio_per_leg[leg], leg < 2 ? 1.0 / 6.0 : 0.0, 1e-12);
   }
 }
 
@@ -421,9 +428,194 @@ TEST(RunEvaluatorTorque, PureTorqueCommandsHaveNoFeedback) {
     command.tau_ff_Nm.setConstant(5.0);
     run->add_hal(hal);
     run->add_command(command);
+    run->add_grf(solved_grf(k));
   }
   EXPECT_EQ(run->summary().feedback_ratio, 0.0);
   EXPECT_EQ(run->summary().feedback_ticks, 100u);
+}
+
+// A swing leg's Cartesian impedance is feedback although it travels in the feed-forward torque:
+// LF swings with τ_ff = 30 N m per joint of which 20 N m impedance; the other legs stand on 10 N m
+// of pure feed-forward. Over all legs: 3·20 / (3·10 + 3·20 + 9·10) = 60 / 180.
+TEST(RunEvaluatorTorque, SwingLegImpedanceCountsAsFeedbackAndPerLeg) {
+  auto run = evaluator(0.0);
+  run->add_truth(standing(0));
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    const HalState hal = hal_state(k);
+    JointCommand command;
+    command.tick = k;
+    command.tau_ff_Nm.setConstant(10.0);
+    command.tau_ff_Nm.head<3>().setConstant(30.0);
+    GrfReport grf = solved_grf(k);
+    grf.stance[0] = false;
+    grf.feedback_torque_Nm.head<3>().setConstant(20.0);
+    run->add_grf(grf);
+    run->add_command(command);
+    run->add_hal(hal);
+  }
+  const Summary s = run->summary();
+  EXPECT_EQ(s.feedback_ticks, 200u);
+  EXPECT_NEAR(s.feedback_ratio, 60.0 / 180.0, 1e-12);
+  EXPECT_EQ(s.joint_feedback_ratio, 0.0);
+  EXPECT_NEAR(s.swing_feedback_ratio, 60.0 / 180.0, 1e-12);
+  EXPECT_NEAR(s.feedback_ratio_per_leg[0], 60.0 / 90.0, 1e-12);  // 20 / (10 + 20) per joint
+  EXPECT_EQ(s.feedback_ratio_per_leg[1], 0.0);
+}
+
+TEST(RunEvaluatorTorque, ACommandWithoutItsGrfReportIsNotCounted) {
+  auto run = evaluator(0.0);
+  run->add_truth(standing(0));
+  for (std::uint64_t k = 0; k < 100; ++k) {
+    const HalState hal = hal_state(k);
+    run->add_hal(hal);
+    run->add_command(impedance_command(hal));
+    if (k >= 40) run->add_grf(solved_grf(k));
+  }
+  EXPECT_EQ(run->summary().feedback_ticks, 60u);
+}
+
+// ---------------------------------------------------------------- actual forces in the cones
+
+// A 50° wall: its unit normal and a unit tangent, for forces built on the cone's edge.
+const Eigen::Vector3d kWallNormal{0.0, std::sin(50.0 * kDeg), std::cos(50.0 * kDeg)};
+const Eigen::Vector3d kWallTangent = kWallNormal.cross(Eigen::Vector3d::UnitX()).normalized();
+
+// Every foot on the wall, pressing with f_n = 200 N and |f_t| = ratio · f_n (true μ 0.7).
+GroundTruth on_wall(std::uint64_t tick, double ratio, double f_n = 200.0) {
+  GroundTruth truth = standing(tick);
+  for (std::size_t i = 0; i < kNumLegs; ++i) {
+    truth.n_contact_W[i] = kWallNormal;
+    truth.mu_contact[i] = 0.7;
+    truth.f_W[i] = f_n * kWallNormal + ratio * f_n * kWallTangent;
+  }
+  return truth;
+}
+
+TEST(RunEvaluatorCone, AForceOnTheControllersConeEdgeIsInsideJustBeyondItIsOutside) {
+  struct Case {
+    double ratio, in_controller, in_true;
+  };
+  for (const Case c : {Case{0.5, 100.0, 100.0}, Case{0.5 + 1e-6, 0.0, 100.0}, Case{0.7, 0.0, 100.0},
+                       Case{0.72, 0.0, 0.0}}) {
+    SCOPED_TRACE(c.ratio);
+    auto run = evaluator();
+    for (std::uint64_t k = 0; k < 1000; ++k) {
+      run->add_reference(stand_reference(k));
+      run->add_truth(on_wall(k, c.ratio));
+    }
+    const Summary s = run->summary();
+    EXPECT_EQ(s.actual_grf.contacts, 4u * 500u);  // judged ticks 500..999, four feet
+    EXPECT_NEAR(s.actual_grf.in_controller_cone_percent, c.in_controller, 1e-12);
+    EXPECT_NEAR(s.actual_grf.in_true_cone_percent, c.in_true, 1e-12);
+    EXPECT_NEAR(s.actual_grf.max_friction_ratio, c.ratio, 1e-9);
+    EXPECT_EQ(s.mu_controller_min, 0.5);
+    EXPECT_EQ(s.mu_true_max, 0.7);
+  }
+}
+
+TEST(RunEvaluatorCone, OnlyLoadedJudgedNonIdleContactsCountAndTheWorstIsNamed) {
+  auto run = evaluator();
+  for (std::uint64_t k = 0; k < 1000; ++k) {
+    PlannerReference reference = stand_reference(k);
+    if (k >= 900) reference.mode = PlannerMode::kIdle;  // the controller is not running: not counted
+    GroundTruth truth = on_wall(k, 0.3);
+    truth.f_W[3] = 15.0 * kWallNormal + 15.0 * kWallTangent;  // 15 N < loaded_force_N: not counted
+    truth.foot_contact[2] = k % 2 == 0;                           // in the air every other tick
+    if (k == 700) truth.f_W[1] = 100.0 * kWallNormal + 60.0 * kWallTangent;  // the worst: 0.6
+    if (k == 100) truth.f_W[0] = 100.0 * kWallNormal + 90.0 * kWallTangent;  // before settle_s
+    run->add_truth(truth);
+    run->add_reference(reference);
+  }
+  const Summary s = run->summary();
+  EXPECT_EQ(s.actual_grf.contacts, 400u * 2u + 200u);  // LF, RF on 500..899, LH on half of them
+  EXPECT_NEAR(s.actual_grf.in_controller_cone_percent, 100.0 * 999.0 / 1000.0, 1e-12);
+  EXPECT_NEAR(s.actual_grf.max_friction_ratio, 0.6, 1e-9);
+  EXPECT_EQ(s.actual_grf.max_friction_ratio_foot, "RF");
+  EXPECT_NEAR(s.actual_grf.max_friction_ratio_at_s, 0.7, 1e-12);
+}
+
+TEST(RunEvaluatorCone, DesiredForcesAreJudgedInTheTrueConeWhateverTheArrivalOrder) {
+  for (int order = 0; order < 3; ++order) {
+    SCOPED_TRACE(order);
+    auto run = evaluator();
+    for (std::uint64_t k = 0; k < 1000; ++k) {
+      GrfReport grf = solved_grf(k);
+      for (std::size_t i = 0; i < kNumLegs; ++i) grf.f_W[i] = 200.0 * kWallNormal + 120.0 * kWallTangent;  // 0.6
+      grf.stance[3] = false;  // not a stance foot of the QP: not counted
+      const auto add = [&](int which) {
+        if (which == 0) run->add_grf(grf);
+        if (which == 1) run->add_truth(on_wall(k, 0.2));
+        if (which == 2) run->add_reference(stand_reference(k));
+      };
+      for (int i = 0; i < 3; ++i) add((i + order) % 3);
+    }
+    const Summary s = run->summary();
+    EXPECT_EQ(s.desired_grf.contacts, 3u * 500u);
+    EXPECT_EQ(s.desired_grf.in_controller_cone_percent, 0.0);
+    EXPECT_EQ(s.desired_grf.in_true_cone_percent, 100.0);
+    EXPECT_NEAR(s.desired_grf.max_friction_ratio, 0.6, 1e-9);
+    EXPECT_EQ(s.actual_grf.in_controller_cone_percent, 100.0);
+  }
+}
+
+// ---------------------------------------------------------------- force tracking
+
+TEST(RunEvaluatorForceTracking, ActualOfTheNextTickMinusDesiredPerFootAndAxis) {
+  auto run = evaluator();
+  for (std::uint64_t k = 0; k < 1000; ++k) {
+    GroundTruth truth = standing(k);
+    // The plant answers the command of tick k-1: its desired force plus an error of ±3 N in x
+    // (alternating) on LF, and 5 N in z on RF from tick 800 on.
+    const double e_x = (k % 2 == 0 ? 3.0 : -3.0);
+    truth.f_W[0] = Eigen::Vector3d(10.0 + e_x, 0.0, 180.0);
+    truth.f_W[1] = Eigen::Vector3d(0.0, 0.0, 180.0 + (k >= 801 ? 5.0 : 0.0));
+    truth.foot_contact[3] = false;  // RH in the air: actual 0
+    run->add_truth(truth);
+    GrfReport grf = solved_grf(k);
+    for (std::size_t i = 0; i < kNumLegs; ++i) grf.f_W[i] = Eigen::Vector3d(0.0, 0.0, 180.0);
+    grf.f_W[0].x() = 10.0;
+    grf.stance[2] = false;
+    run->add_grf(grf);
+  }
+  const Summary s = run->summary();
+  EXPECT_EQ(s.force_tracking_samples, 3u * 499u);  // judged ticks 500..998 have their tick k+1
+  EXPECT_NEAR(s.force_error_rms_N[0].x(), 3.0, 1e-12);
+  EXPECT_NEAR(s.force_error_max_N[0].x(), 3.0, 1e-12);
+  EXPECT_NEAR(s.force_error_rms_N[1].z(), 5.0 * std::sqrt(199.0 / 499.0), 1e-9);  // grf ticks 800..998 of 500..998
+  EXPECT_NEAR(s.force_error_max_N[1].z(), 5.0, 1e-12);
+  EXPECT_EQ(s.force_error_rms_N[2].norm(), 0.0);  // not a stance foot of the QP
+  EXPECT_NEAR(s.force_error_max_N[3].z(), 180.0, 1e-12);
+}
+
+// ---------------------------------------------------------------- slip from the first touch-down
+
+TEST(RunEvaluatorSlip, TheStartUpSlideIsReportedOnItsOwnAndCountsFromTouchDown) {
+  auto run = evaluator(1.0);
+  for (std::uint64_t k = 0; k < 2000; ++k) {
+    GroundTruth truth = standing(k);
+    if (k < 400) truth.v_slip_W[2] = Eigen::Vector3d(0.0, -0.1, 0.0);  // LH slides 40 mm at the start
+    run->add_truth(truth);
+  }
+  const Summary s = run->summary();
+  EXPECT_NEAR(s.settle_slip_m, 0.04, 1e-12);
+  EXPECT_EQ(s.settle_slip_foot, "LH");
+  EXPECT_EQ(s.max_stance_slip_m, 0.0);  // judged only after settle_s, as before
+  EXPECT_NEAR(s.max_stance_slip_from_touchdown_m, 0.04, 1e-12);
+  EXPECT_NEAR(s.max_stance_drift_path_m, 0.04, 1e-12);
+}
+
+TEST(RunEvaluatorSlip, BackAndForthCreepCancelsInTheNetSlipButNotInTheDriftPath) {
+  auto run = evaluator(0.0);
+  for (std::uint64_t k = 0; k < 1000; ++k) {
+    GroundTruth truth = standing(k);
+    truth.v_slip_W[1] = Eigen::Vector3d((k / 100) % 2 == 0 ? 0.01 : -0.01, 0.0, 0.0);  // ±1 mm per 100 ticks
+    run->add_truth(truth);
+  }
+  const Summary s = run->summary();
+  EXPECT_NEAR(s.max_stance_slip_m, 0.0, 1e-12);
+  EXPECT_NEAR(s.max_stance_slip_from_touchdown_m, 0.0, 1e-12);
+  EXPECT_NEAR(s.max_stance_drift_path_m, 0.01, 1e-12);
+  EXPECT_EQ(s.max_drift_foot, "RF");
 }
 
 TEST(RunEvaluatorTorque, LatencyIsCommandReceiveMinusStateReceiveOfTheSameTick) {

@@ -151,6 +151,7 @@ TEST(ControlConversions, GrfReportRoundTrip) {
   in.friction_margin_N = {1, 2, 3, 4};
   in.joint_saturated[4] = true;
   in.holding_last_forces = true;
+  for (int j = 0; j < kNumJoints; ++j) in.feedback_torque_Nm[j] = 0.5 * j - 2.0;
   msg::WbcGrf message;
   to_msg(in, message);
   GrfReport out;
@@ -162,6 +163,10 @@ TEST(ControlConversions, GrfReportRoundTrip) {
   EXPECT_EQ(out.achieved_wrench, in.achieved_wrench);
   EXPECT_EQ(out.joint_saturated, in.joint_saturated);
   EXPECT_TRUE(out.holding_last_forces);
+  EXPECT_EQ(out.feedback_torque_Nm, in.feedback_torque_Nm);
+  message.feedback_torque()[7] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_STREQ(from_msg(message, out).field, "feedback_torque");
+  message.feedback_torque()[7] = 0.0;
   message.qp_status(static_cast<msg::QpStatus>(17));
   EXPECT_EQ(from_msg(message, out).status, ConversionStatus::kUnknownEnum);
 }
@@ -266,6 +271,9 @@ TEST(SimConversions, GroundTruthAndDisturbance) {
   in.p_WC = r.vector();
   in.foot_contact = {true, false, true, false};
   for (int leg = 0; leg < kNumLegs; ++leg) in.f_W[leg] = r.vector();
+  in.n_contact_W[0] = r.vector().normalized();
+  in.n_contact_W[2] = r.vector().normalized();
+  in.mu_contact = {0.7, 0.0, 0.55, 0.0};
   msg::GroundTruth message;
   to_msg(in, message);
   GroundTruth out;
@@ -273,6 +281,12 @@ TEST(SimConversions, GroundTruthAndDisturbance) {
   EXPECT_EQ(out.p_WB, in.p_WB);
   EXPECT_EQ(out.foot_contact, in.foot_contact);
   EXPECT_EQ(out.f_W[2], in.f_W[2]);
+  EXPECT_EQ(out.n_contact_W[0], in.n_contact_W[0]);
+  EXPECT_EQ(out.n_contact_W[2], in.n_contact_W[2]);
+  EXPECT_EQ(out.mu_contact, in.mu_contact);
+  message.foot_contact_mu()[1] = -0.1;  // no surface has a negative μ
+  EXPECT_STREQ(from_msg(message, out).field, "foot_contact_mu");
+  message.foot_contact_mu()[1] = 0.0;
 
   Disturbance push;
   std::snprintf(push.body.data(), push.body.size(), "%s", "trunk");

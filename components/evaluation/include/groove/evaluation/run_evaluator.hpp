@@ -13,12 +13,33 @@
 // - stance-foot slip: a stance phase of a foot is a run of ground-truth ticks in contact. Its slip
 //   is |∫ v_slip dt| over the phase, v_slip the simulator's tangential velocity of the contact
 //   point: the net distance the contact point slid. (The foot centre is no slip measure: the foot
-//   sphere rolls as the leg turns over it.) The path ∫ |v_slip| dt is reported beside it. Only
-//   slip after settle_s counts (a phase that began earlier counts from then on); the last,
-//   unfinished phase of each foot counts too.
+//   sphere rolls as the leg turns over it.) The path ∫ |v_slip| dt is reported beside it.
+//   max_stance_slip_m counts only slip after settle_s (a phase that began earlier counts from then
+//   on); max_stance_slip_from_touchdown_m is the same over whole phases from their touch-down, the
+//   robot's first touch-down included. The last, unfinished phase of each foot counts too.
+// - settle_slip_m: the start-up slide on its own: per foot |∫ v_slip dt| over its contact ticks
+//   from its first touch-down until settle_s, the largest over the feet.
+// - max_stance_drift_path_m: per foot ∫ |v_slip| dt over every tick in contact of the whole run
+//   (back-and-forth creep adds up here where the net slip cancels), the largest over the feet.
 // - GRFs inside the pyramids: a wbc/grf tick is inside when every stance foot's friction margin
 //   is ≥ −1e-6 N (the controller's own pyramid, from its μ); the percentage is over judged ticks
-//   whose QP was solved. The smallest margin is over the same ticks and feet.
+//   whose QP was solved. The smallest margin is over the same ticks and feet. It holds by the
+//   QP's construction; the cone figures below are the physical claim.
+// - actual forces in the friction cones (the paper's Fig. 4, against ground truth): a loaded
+//   contact is a foot in contact in sim/ground_truth whose true normal force f_n = f·n exceeds
+//   loaded_force_N, n the true unit normal of the surface it presses on most. Its friction ratio
+//   is |f − f_n n| / f_n. Over judged ticks whose planner reference (same tick) is not idle:
+//   actual_grf.in_controller_cone_percent = share of loaded contacts with ratio ≤ μ_controller
+//   (the μ the planner gives the controller for that foot, planner/reference of the same tick);
+//   actual_grf.in_true_cone_percent = share with ratio ≤ μ_true (the surface's, ground truth);
+//   actual_grf.max_friction_ratio = the largest ratio, with its foot and time. desired_grf: the
+//   same three for the QP's forces (wbc/grf stance feet, desired f_n > loaded_force_N) in the cones
+//   around the true normal of that foot's contact in the ground truth of the same tick (a foot
+//   not in contact there has no true normal and is not counted).
+// - force tracking (Fig. 3 as a number): per foot and world axis, RMS and largest |f_actual −
+//   f_desired| over judged wbc/grf ticks k whose QP was solved, for the QP's stance feet; f_actual
+//   is the ground truth of tick k+1, the first state the command of tick k acted on (a foot out of
+//   contact there has f_actual = 0).
 // - tracking: CoM error |p_WC − p_WC_ref| and orientation error angle(R_ref Rᵀ) over judged ticks
 //   whose planner mode is not idle, reference and truth of the same tick; with an estimator, the
 //   reference is in its frame, so the truth is moved by the estimate's error at convergence.
@@ -28,10 +49,16 @@
 //   RMSE of the base linear velocity; largest base height error; largest roll/pitch error (the
 //   angle between the estimated and the true gravity direction in the base frame); horizontal
 //   drift = the horizontal position error at the end, also as a percentage of the distance.
-// - feedback ratio: the share of joint torque that comes from feedback, over judged ticks:
-//   Σ |τ_fb| / Σ (|τ_ff| + |τ_fb|), summed over joints and ticks, with τ_ff the command's
-//   feed-forward torque and τ_fb = kp (q_des − q) + kd (qd_des − qd) its joint impedance part
-//   evaluated on the hal/state of the tick it answers.
+// - feedback ratio: the share of joint torque that comes from feedback on the robot's state, over
+//   judged ticks with wbc/command, hal/state and wbc/grf of the same tick:
+//   Σ |τ_fb| / Σ (|τ_ff| + |τ_fb|) over joints and ticks, τ_fb = τ_joint + τ_swing, where
+//   τ_joint = kp (q_des − q) + kd (qd_des − qd) is the command's joint impedance evaluated on the
+//   hal/state it answers and τ_swing the swing legs' Cartesian impedance Jᵀ f_swing that the
+//   controller folds into the feed-forward torque (wbc/grf feedback_torque); τ_ff = the command's
+//   feed-forward torque less τ_swing (stance legs: gravity compensation − Jᵀ f of the QP; swing
+//   legs: gravity compensation). Reported over all legs, per leg (the same sums over that leg's
+//   joints), and by source (joint_ and swing_feedback_ratio: each source's Σ|τ| over the same
+//   denominator, so the two add up to feedback_ratio).
 // - QP solve time (wbc/grf) and hal/state → wbc/command latency (times given by the caller, the
 //   same clock for both: groove-scenario gives the DDS source timestamps, when the bridge wrote
 //   hal/state and the wbc wrote its answer; groove-report the recording's log times): median, 99th and 99.9th percentile; deadline misses = the
@@ -56,6 +83,7 @@ struct EvaluationConfig {
   double settle_s = 1.0;        // figures are judged from this sim time on
   double fall_tilt_deg = 30.0;
   double fall_drop_m = 0.15;
+  double loaded_force_N = 20.0;  // a contact is loaded above this normal force (cone figures)
 };
 
 struct Percentiles {
@@ -64,6 +92,16 @@ struct Percentiles {
   double p99 = 0.0;
   double p999 = 0.0;
   double max = 0.0;
+};
+
+// Friction-cone figures of one force source over the loaded contacts judged (definitions above).
+struct ConeFigures {
+  std::uint64_t contacts = 0;
+  double in_controller_cone_percent = 0.0;
+  double in_true_cone_percent = 0.0;
+  double max_friction_ratio = 0.0;
+  std::string max_friction_ratio_foot = "none";
+  double max_friction_ratio_at_s = 0.0;
 };
 
 struct Summary {
@@ -84,11 +122,23 @@ struct Summary {
   double max_stance_slip_path_m = 0.0;
   std::string max_slip_foot = "none";
   double max_slip_at_s = 0.0;
+  double max_stance_slip_from_touchdown_m = 0.0;
+  double settle_slip_m = 0.0;
+  std::string settle_slip_foot = "none";
+  double max_stance_drift_path_m = 0.0;
+  std::string max_drift_foot = "none";
   // Forces
   std::uint64_t grf_ticks = 0;
   double grf_inside_percent = 0.0;
   double min_friction_margin_N = 0.0;
   std::uint64_t qp_failures = 0;         // ticks with a QP status other than optimal
+  ConeFigures actual_grf;                // ground-truth forces in the cones
+  ConeFigures desired_grf;               // the QP's forces in the same cones
+  double mu_controller_min = 0.0, mu_controller_max = 0.0;  // over the loaded contacts judged
+  double mu_true_min = 0.0, mu_true_max = 0.0;
+  std::uint64_t force_tracking_samples = 0;   // (tick, stance foot) pairs
+  FootForces force_error_rms_N{zero_per_foot()};
+  FootForces force_error_max_N{zero_per_foot()};
   // Tracking
   double max_com_error_m = 0.0;
   double max_com_error_at_s = 0.0;
@@ -104,6 +154,9 @@ struct Summary {
   double horizontal_drift_percent = 0.0;
   // Torques
   double feedback_ratio = 0.0;
+  double joint_feedback_ratio = 0.0;
+  double swing_feedback_ratio = 0.0;
+  std::array<double, kNumLegs> feedback_ratio_per_leg{};
   std::uint64_t feedback_ticks = 0;
   // Wall clock
   Percentiles qp_solve_time_us;
@@ -149,8 +202,17 @@ class RunEvaluator {
   struct StancePhase {
     bool active = false;
     bool judged = false;  // has ticks after settle_s
-    Eigen::Vector3d slip_W{Eigen::Vector3d::Zero()};
+    Eigen::Vector3d slip_W{Eigen::Vector3d::Zero()};           // after settle_s
+    Eigen::Vector3d slip_from_touchdown_W{Eigen::Vector3d::Zero()};
     double path_m = 0.0;
+  };
+  // Running counts of one ConeFigures.
+  struct ConeCount {
+    std::uint64_t contacts = 0, in_controller = 0, in_true = 0;
+    double max_ratio = 0.0, max_ratio_at_s = 0.0;
+    int max_ratio_foot = -1;
+    void add(double ratio, double mu_controller, double mu_true, std::size_t foot, double t);
+    ConeFigures figures() const;
   };
   struct HalSample {
     std::uint64_t tick = 0;
@@ -163,8 +225,11 @@ class RunEvaluator {
   double time_of(std::uint64_t tick) const;
   void pair_reference(const PlannerReference& reference, const GroundTruth& truth);
   void pair_estimate(const BaseState& estimate, const GroundTruth& truth);
-  void pair_command(const JointCommand& command, const HalSample& hal);
   void close_phase(std::size_t foot, double t);
+  void count_actual_cone(const GroundTruth& truth, const PlannerReference& reference);
+  void try_desired_cone(std::uint64_t tick);
+  void try_force_tracking(std::uint64_t grf_tick);
+  void try_feedback(std::uint64_t tick);
 
   EvaluationConfig config_;
   bool finite_ = true;
@@ -183,6 +248,10 @@ class RunEvaluator {
   std::uint64_t stance_phases_ = 0;
   double max_slip_m_ = 0.0, max_slip_path_m_ = 0.0, max_slip_at_s_ = 0.0;
   int max_slip_foot_ = -1;
+  double max_slip_from_touchdown_m_ = 0.0;
+  FootFlags touched_down_{};
+  FootPositions settle_slip_W_{zero_per_foot()};
+  std::array<double, kNumLegs> drift_path_m_{};
   // Planner
   TickRing<PlannerReference> references_;
   std::uint64_t crawl_ticks_ = 0;
@@ -194,10 +263,19 @@ class RunEvaluator {
   // Controller
   std::uint64_t grf_ticks_ = 0, grf_inside_ = 0, qp_failures_ = 0;
   double min_margin_N_ = std::numeric_limits<double>::infinity();
+  TickRing<GrfReport> grfs_;
+  ConeCount actual_cone_, desired_cone_;
+  double mu_controller_min_ = std::numeric_limits<double>::infinity(), mu_controller_max_ = 0.0;
+  double mu_true_min_ = std::numeric_limits<double>::infinity(), mu_true_max_ = 0.0;
+  std::uint64_t force_tracking_samples_ = 0;
+  std::array<std::uint64_t, kNumLegs> force_tracking_per_foot_{};
+  FootForces sum_sq_force_error_{zero_per_foot()};
+  FootForces max_force_error_{zero_per_foot()};
   std::vector<double> qp_solve_us_;
   TickRing<HalSample> hals_;
   TickRing<JointCommand> commands_;
-  double torque_ff_sum_ = 0.0, torque_fb_sum_ = 0.0;
+  // Per leg: Σ|τ_ff|, Σ|τ_joint|, Σ|τ_swing| (feedback ratio).
+  std::array<double, kNumLegs> torque_ff_sum_{}, torque_joint_sum_{}, torque_swing_sum_{};
   std::uint64_t feedback_ticks_ = 0;
   std::vector<double> latency_us_;
   // Estimator

@@ -71,6 +71,9 @@ struct GrfReport {
   std::array<double, kNumLegs> friction_margin_N{};
   std::array<bool, kNumJoints> joint_saturated{};
   bool holding_last_forces = false;
+  // Of the command's feed-forward torque, what is feedback on the leg's state: the swing legs'
+  // Cartesian impedance Jᵀ f_swing (the feedback ratio counts it as such); zero on stance legs.
+  JointVector feedback_torque_Nm{JointVector::Zero()};
 };
 
 // `operator/command`
@@ -102,6 +105,10 @@ struct GroundTruth {
   FootPositions p_WF{zero_per_foot()};
   FootForces f_W{zero_per_foot()};                                        // terrain on foot
   FootPositions v_slip_W{zero_per_foot()};
+  // The surface a foot presses on most: its true unit normal and friction coefficient (the
+  // simulator's terrain; zero for a foot in the air).
+  FootPositions n_contact_W{zero_per_foot()};
+  std::array<double, kNumLegs> mu_contact{};
 };
 
 // The base state a component uses when started with `--state-source ground-truth` (simulation

@@ -103,6 +103,8 @@ struct SphereResult {
   Eigen::Vector3d m_W{Eigen::Vector3d::Zero()};   // its moment about the sphere centre, N m
   bool in_contact = false;                          // some pair has f_n > 0
   Eigen::Vector3d v_slip_W{Eigen::Vector3d::Zero()};  // slip velocity of the most loaded pair
+  Eigen::Vector3d n_W{Eigen::Vector3d::Zero()};       // that pair's surface normal (0 out of contact)
+  double mu = 0.0;                                    // and its friction coefficient
 };
 
 // The contact model of a set of spheres against one terrain. Immutable after construction; the
