@@ -90,7 +90,7 @@ function(groove_add_unit_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     GROOVE_SOURCE_DIR="${GROOVE_SOURCE_ROOT}" GROOVE_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    GROOVE_SHARED_DIR="${GROOVE_SOURCE_ROOT}/../shared")
+    GROOVE_TEST_DATA_DIR="${GROOVE_SOURCE_ROOT}/tests/data")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   groove_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST

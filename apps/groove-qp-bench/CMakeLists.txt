@@ -9,10 +9,10 @@ add_library(groove::qp_bench_io ALIAS groove_qp_bench_io)
 groove_add_executable(groove-qp-bench SOURCES main.cpp DEPS groove::qp_bench_io)
 
 set(GROOVE_GRF_QP_FILES
-  ${GROOVE_SOURCE_ROOT}/../shared/bench/grf_qp/instances_flat4.txt
-  ${GROOVE_SOURCE_ROOT}/../shared/bench/grf_qp/instances_flat3.txt
-  ${GROOVE_SOURCE_ROOT}/../shared/bench/grf_qp/instances_groove.txt
-  ${GROOVE_SOURCE_ROOT}/../shared/bench/grf_qp/sequence.txt
-  CACHE INTERNAL "the shared grf_qp v1 instance files")
+  ${GROOVE_SOURCE_ROOT}/tests/data/grf_qp/instances_flat4.txt
+  ${GROOVE_SOURCE_ROOT}/tests/data/grf_qp/instances_flat3.txt
+  ${GROOVE_SOURCE_ROOT}/tests/data/grf_qp/instances_groove.txt
+  ${GROOVE_SOURCE_ROOT}/tests/data/grf_qp/sequence.txt
+  CACHE INTERNAL "the grf_qp v1 instance files (tests/data/grf_qp)")
 groove_add_bench_command(groove-qp-bench COMMAND $<TARGET_FILE:groove-qp-bench> ${GROOVE_GRF_QP_FILES}
                          DEPENDS groove-qp-bench)

@@ -1,5 +1,5 @@
 // groove-model, the executable: its JSON against MuJoCo on robot descriptions, including ones
-// authored only for the tests and the public HyQ files of ../shared; its errors on bad input.
+// authored only for the tests and the public HyQ files copied into tests/data/hyq_reference; its errors on bad input.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -185,9 +185,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Robot{"quadruped_4dof", testing::test_urdf("quadruped_4dof.urdf")},
                       Robot{"branched_tree", testing::test_urdf("branched_tree.urdf")},
                       Robot{"arm_world_fixed", testing::test_urdf("arm_world_fixed.urdf")},
-                      Robot{"locosim_hyq", std::string(GROOVE_SHARED_DIR) + "/reference/hyq/hyq.urdf"},
+                      Robot{"locosim_hyq", std::string(GROOVE_TEST_DATA_DIR) + "/hyq_reference/hyq.urdf"},
                       Robot{"example_robot_data_hyq",
-                            std::string(GROOVE_SHARED_DIR) + "/reference/hyq/hyq_no_sensors.example-robot-data.urdf"}),
+                            std::string(GROOVE_TEST_DATA_DIR) + "/hyq_reference/hyq_no_sensors.example-robot-data.urdf"}),
     [](const ::testing::TestParamInfo<Robot>& info) { return info.param.label; });
 
 TEST(CliErrorTest, MalformedUrdfExitsWithOneLineNamingTheElement) {

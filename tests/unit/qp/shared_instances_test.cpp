@@ -1,4 +1,4 @@
-// Every instance of the shared grf_qp v1 files (../shared/bench/grf_qp): GrfQp cold, seq4 also
+// Every instance of the grf_qp v1 files (tests/data/grf_qp, copies of the shared benchmark set): GrfQp cold, seq4 also
 // warm tick after tick, and DenseQp, against the reference optima and by KKT conditions on a dense
 // problem built here straight from the file's A, b, S, α, W and C (not through to_dense).
 
@@ -19,7 +19,7 @@ namespace {
 
 using bench::GrfQpInstance;
 
-const std::string kDir = std::string(GROOVE_SHARED_DIR) + "/bench/grf_qp/";
+const std::string kDir = std::string(GROOVE_TEST_DATA_DIR) + "/grf_qp/";
 
 GrfDenseProblem dense_from_file(const GrfQpInstance& inst) {
   const int n = inst.num_vars();
