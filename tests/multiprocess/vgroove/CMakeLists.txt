@@ -1,8 +1,9 @@
 # Step 9: the V-groove walk of deploy/launch/vgroove.yaml as CI runs it — every component its own
 # process (recorder, estimator, planner, wbc, scenario, bridge in lockstep with sensor noise), the
 # report written at the end — over 1 m, asserted on summary.json: no fall, the crawl ended, the
-# Step 6 criteria (stance slip < 2 mm, every desired GRF inside the pyramids, no QP failure) and
-# the Step 7 estimator criteria; the same launch twice giving identical figures; and two
+# Step 6 criteria (stance slip < 2 mm, every desired GRF inside the pyramids, no QP failure), the
+# Step 7 estimator criteria, the Step 12 figures present with the run's own μ (and the cone share
+# recomputed from the CSV files); the same launch twice giving identical figures; and two
 # variants beyond the crawl (55° walls, μ_true 0.6) that must stop safely with their reason and
 # hold on four feet (scenario.halt_hold_s) instead of falling.
 # DDS domains 70, 68, 69 and 96.
@@ -17,6 +18,8 @@ add_test(NAME vgroove_scenario_1m
                   --max velocity_rmse_m_s=0.02 --max max_height_error_m=0.01
                   --max max_roll_pitch_error_deg=0.5 --max horizontal_drift_percent=2.0
                   --max feedback_ratio=0.18
+                  --min actual_grf_contacts=100000 --equal mu_controller_min=0.5 --equal mu_true_min=0.7
+                  --min max_actual_friction_ratio=0.0 --min settle_slip_m=0.0 --min force_tracking_samples=100000
                   --files run.mcap scenario.json report.html fig3_lf_contact_force.png
                           fig4_force_distribution.png com_tracking.png qp_solve_time.png estimator.png
   WORKING_DIRECTORY ${work_dir})

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs a scenario launch into ./run and asserts its summary.json with check_summary.py.
+# Runs a scenario launch into ./run and asserts its summary.json with check_summary.py; where the
+# report wrote its CSV files, the cone figures are recomputed from them (cone_share_check.py).
 # usage: run_scenario.sh GROOVE_LAUNCH LAUNCH_FILE DOMAIN [launch options ...] --check [check_summary.py options ...]
 set -uo pipefail
 launch=$1 file=$2 domain=$3
@@ -17,4 +18,5 @@ if [ $code -ne 0 ]; then
   echo "FAIL: groove-launch exited with $code"
   exit 1
 fi
-exec python3 "$(dirname "$0")/check_summary.py" run "$@"
+python3 "$(dirname "$0")/check_summary.py" run "$@" || exit 1
+[ ! -f run/forces.csv ] || exec python3 "$(dirname "$0")/../report/cone_share_check.py" run
