@@ -9,6 +9,7 @@
 #include "groove/model/urdf.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
+#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
@@ -35,7 +36,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.joint_map = p.get_existing_path("robot.joint_map");
   auto& e = c.estimator;
   const runtime::Range sigma{1e-9, 1e3};
-  e.rate_hz = p.get_double("estimator.rate_hz", {1.0, 10000.0});
+  e.rate_hz = runtime::load_hal_rate_hz(p);
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("estimator.input_timeout_s", {1e-3, 60.0})));
   c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("estimator.input_slack_ticks", 0, 100));
@@ -83,6 +84,8 @@ int estimator_main(const runtime::CommandLine& command_line) {
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference");
   // Slot 0: hal/state of tick k; slot 1: the stance schedule and terrain normals of tick k−1.
   runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout, config.input_slack_ticks);
+  // The filter integrates at its configured rate: it stops rather than run behind a bridge at another rate.
+  runtime::HalRateCheck rate_check(config.estimator.rate_hz);
   std::uint64_t estimated = 0, skipped = 0;
   EstimatorStatus last_status = EstimatorStatus::kNotConverged;
   heartbeat.set_state(ProcessState::kReady);
@@ -95,9 +98,15 @@ int estimator_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    if (runtime::reset_if_clock_lost(sync, hal_reader)) estimator.reset();
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
-                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) {
+      estimator.reset();
+      rate_check.reset();
+    }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      rate_check.observe(sample.tick, sample.stamp_ns);
+      return sync.offer<0>(sample.tick, sample);
+    });
+    if (rate_check.status() == runtime::HalRateStatus::kMismatch) break;
     runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
                    [&](const PlannerReference& sample) {
                      return sync.offer<1>(sample.tick, estimation::ContactSchedule{sample.stance, sample.n_W});
@@ -131,11 +140,16 @@ int estimator_main(const runtime::CommandLine& command_line) {
       sync.answered(sync.tick<0>());
     }
   }
+  const bool wrong_rate = rate_check.status() == runtime::HalRateStatus::kMismatch;
+  if (wrong_rate) {
+    heartbeat.set_state(ProcessState::kFault);
+    GROOVE_LOG_ERROR("%s", rate_check.mismatch_message(parameters.source()).c_str());
+  }
   GROOVE_LOG_INFO("stopping: %llu ticks estimated, %llu without schedule; rejected %llu hal/state, %llu reference",
                   static_cast<unsigned long long>(estimated), static_cast<unsigned long long>(skipped),
                   static_cast<unsigned long long>(hal_rejects.count()),
                   static_cast<unsigned long long>(reference_rejects.count()));
-  return 0;
+  return wrong_rate ? 1 : 0;
 }
 
 }  // namespace

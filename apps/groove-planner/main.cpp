@@ -20,6 +20,7 @@
 #include "groove/planning/crawl_planner.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
+#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
@@ -50,7 +51,7 @@ ShellConfig load_config(const runtime::Parameters& p) {
   planning::CrawlConfig& g = c.planner;
   c.urdf = p.get_existing_path("robot.urdf");
   c.joint_map = p.get_existing_path("robot.joint_map");
-  g.rate_hz = p.get_double("planner.rate_hz", {1.0, 10000.0});
+  g.rate_hz = runtime::load_hal_rate_hz(p);
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("planner.input_timeout_s", {1e-3, 60.0})));
   c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("planner.input_slack_ticks", 0, 100));
@@ -193,6 +194,8 @@ int planner_main(const runtime::CommandLine& command_line) {
       status_rejects("hal/status");
 
   runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout, config.input_slack_ticks);
+  // Plan time is tick / rate_hz: the planner stops rather than run behind a bridge at another rate.
+  runtime::HalRateCheck rate_check(config.planner.rate_hz);
   std::uint64_t published = 0, skipped = 0;
   PlannerMode last_mode = planner.mode();
   heartbeat.set_state(ProcessState::kReady);
@@ -207,9 +210,15 @@ int planner_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    if (runtime::reset_if_clock_lost(sync, hal_reader)) planner.reset();
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
-                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) {
+      planner.reset();
+      rate_check.reset();
+    }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      rate_check.observe(sample.tick, sample.stamp_ns);
+      return sync.offer<0>(sample.tick, sample);
+    });
+    if (rate_check.status() == runtime::HalRateStatus::kMismatch) break;
     if (estimate_reader) {
       runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
                      [&](const BaseState& sample) { return sync.offer<1>(sample.tick, sample); });
@@ -283,6 +292,11 @@ int planner_main(const runtime::CommandLine& command_line) {
       sync.answered(k);
     }
   }
+  const bool wrong_rate = rate_check.status() == runtime::HalRateStatus::kMismatch;
+  if (wrong_rate) {
+    heartbeat.set_state(ProcessState::kFault);
+    GROOVE_LOG_ERROR("%s", rate_check.mismatch_message(parameters.source()).c_str());
+  }
   GROOVE_LOG_INFO("stopping: %llu references published, %llu ticks skipped, %llu steps, %.3f m; rejected %llu "
                   "hal/state, %llu base state, %llu operator/command",
                   static_cast<unsigned long long>(published), static_cast<unsigned long long>(skipped),
@@ -290,7 +304,7 @@ int planner_main(const runtime::CommandLine& command_line) {
                   static_cast<unsigned long long>(hal_rejects.count()),
                   static_cast<unsigned long long>(base_rejects.count()),
                   static_cast<unsigned long long>(command_rejects.count()));
-  return 0;
+  return wrong_rate ? 1 : 0;
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "groove/evaluation/run_evaluator.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
+#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
@@ -61,7 +62,7 @@ struct ScenarioConfig {
 
 ScenarioConfig load_config(const runtime::Parameters& p) {
   ScenarioConfig c;
-  c.evaluation.rate_hz = p.get_double("scenario.rate_hz", {1.0, 10000.0});
+  c.evaluation.rate_hz = runtime::load_hal_rate_hz(p);
   c.activate = p.get_bool("scenario.activate");
   c.evaluation.settle_s = p.get_double("scenario.settle_s", {0.0, 60.0});
   c.time_limit_s = p.get_double("scenario.time_limit_s", {0.1, 1e5});
@@ -202,6 +203,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
   HalState hal;
   BaseState estimate;
   HalStatus status;
+  runtime::HalRateCheck rate_check(config.evaluation.rate_hz);  // the figures' dt is 1 / rate_hz
   std::array<runtime::RejectCounter, 7> rejects{runtime::RejectCounter("sim/ground_truth"),
                                                 runtime::RejectCounter("planner/reference"),
                                                 runtime::RejectCounter("wbc/grf"), runtime::RejectCounter("wbc/command"),
@@ -278,6 +280,9 @@ int scenario_main(const runtime::CommandLine& command_line) {
       bridge_was_active = bridge_was_active || x.mode == HalMode::kActive;
     });
     runtime::drain(hal_reader, hal_msg, hal, rejects[4], [&](const HalState& x) {
+      if (rate_check.observe(x.tick, x.stamp_ns) == runtime::HalRateStatus::kMismatch) {
+        throw std::runtime_error(rate_check.mismatch_message(parameters.source()));
+      }
       if (seen(4, x.tick)) evaluator.add_hal(x, hal_reader.last_source_timestamp_ns());
     });
     runtime::drain(command_reader, command_msg, command, rejects[3], [&](const JointCommand& x) {

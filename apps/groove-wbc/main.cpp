@@ -10,6 +10,7 @@
 #include "groove/model/urdf.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
+#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
@@ -26,7 +27,8 @@ struct ShellConfig {
   std::string urdf;
   std::string joint_map;
   control::WbcConfig wbc;
-  std::int64_t decimation = 1;
+  double hal_rate_hz = 0.0;      // the bridge's: this process answers every hal/state tick
+  std::uint64_t decimation = 1;  // the controller steps every decimation-th tick
   std::chrono::nanoseconds input_timeout{};
   std::uint64_t input_slack_ticks = 0;
   double idle_damping = 0.0;
@@ -37,8 +39,10 @@ ShellConfig load_config(const runtime::Parameters& p) {
   c.urdf = p.get_existing_path("robot.urdf");
   c.joint_map = p.get_existing_path("robot.joint_map");
   const runtime::Range gain{0.0, 1e6};
-  c.wbc.rate_hz = p.get_double("wbc.rate_hz", {1.0, 10000.0});
-  c.decimation = p.get_int("wbc.decimation", 1, 100);
+  c.hal_rate_hz = runtime::load_hal_rate_hz(p);
+  c.decimation = static_cast<std::uint64_t>(p.get_int("wbc.decimation", 1, 100));
+  // The controller's own rate: its fallback blend counts its steps, not the HAL's ticks.
+  c.wbc.rate_hz = c.hal_rate_hz / static_cast<double>(c.decimation);
   c.input_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(p.get_double("wbc.input_timeout_s", {1e-3, 60.0})));
   c.input_slack_ticks = static_cast<std::uint64_t>(p.get_int("wbc.input_slack_ticks", 0, 100));
@@ -78,13 +82,15 @@ int wbc_main(const runtime::CommandLine& command_line) {
   const auto parameters = command_line.parameters();
   const ShellConfig config = load_config(parameters);
   GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
+  GROOVE_LOG_INFO("HAL %.1f Hz, controller every %llu tick(s): %.1f Hz", config.hal_rate_hz,
+                  static_cast<unsigned long long>(config.decimation), config.wbc.rate_hz);
   if (source == "ground-truth") GROOVE_LOG_WARN("state source: sim/ground_truth (simulation only)");
 
   const model::Model model = model::load_urdf(config.urdf);
   control::WholeBodyController controller(model, model::load_joint_map(config.joint_map), config.wbc);
 
   runtime::Participant participant(command_line.dds_options(), "groove-wbc");
-  runtime::HeartbeatPublisher heartbeat(participant, "groove-wbc", 1.0 / config.wbc.rate_hz);
+  runtime::HeartbeatPublisher heartbeat(participant, "groove-wbc", 1.0 / config.hal_rate_hz);
   runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
   runtime::Subscriber<msg::PlannerReference> reference_reader(participant, runtime::topics::kPlannerReference);
   std::optional<runtime::Subscriber<msg::EstimatorState>> estimate_reader;
@@ -113,7 +119,11 @@ int wbc_main(const runtime::CommandLine& command_line) {
   runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference"), base_rejects("base state");
 
   runtime::TickSynchronizer<HalState, BaseState, PlannerReference> sync({0, 0, 0}, config.input_timeout, config.input_slack_ticks);
+  // Torques and forces computed at the controller's rate would act for another length of time
+  // behind a bridge at another rate: the wbc stops instead.
+  runtime::HalRateCheck rate_check(config.hal_rate_hz);
   std::uint64_t computed = 0, idle = 0, skipped = 0;
+  std::uint64_t ticks_since_step = config.decimation;  // the first usable tick steps the controller
   heartbeat.set_state(ProcessState::kReady);
 
   while (!runtime::shutdown_requested()) {
@@ -129,9 +139,15 @@ int wbc_main(const runtime::CommandLine& command_line) {
     } else {
       hal_reader.wait(20ms);
     }
-    if (runtime::reset_if_clock_lost(sync, hal_reader)) controller.reset();
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects,
-                   [&](const HalState& sample) { return sync.offer<0>(sample.tick, sample); });
+    if (runtime::reset_if_clock_lost(sync, hal_reader)) {
+      controller.reset();
+      rate_check.reset();
+    }
+    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
+      rate_check.observe(sample.tick, sample.stamp_ns);
+      return sync.offer<0>(sample.tick, sample);
+    });
+    if (rate_check.status() == runtime::HalRateStatus::kMismatch) break;
     runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
                    [&](const PlannerReference& sample) { return sync.offer<2>(sample.tick, sample); });
     if (estimate_reader) {
@@ -168,12 +184,17 @@ int wbc_main(const runtime::CommandLine& command_line) {
         command.kd_Nm_s_rad.setConstant(config.idle_damping);
         report = GrfReport{};
         controller.reset();
+        ticks_since_step = config.decimation;
         ++idle;
-      } else if (computed % static_cast<std::uint64_t>(config.decimation) == 0 || command.tick + 1 < tick) {
-        controller.step(hal_k, base_k, reference_k, command, report);
-        ++computed;
       } else {
-        ++computed;  // decimated tick: hold the last torques
+        // Every decimation-th tick, and the tick after a lost one, steps the controller; the ticks
+        // between hold its last command (the bridge's joint loop still runs every tick).
+        if (ticks_since_step >= config.decimation || command.tick + 1 < tick) {
+          controller.step(hal_k, base_k, reference_k, command, report);
+          ticks_since_step = 0;
+        }
+        ++ticks_since_step;
+        ++computed;
       }
       command.tick = tick;
       report.tick = tick;
@@ -189,13 +210,18 @@ int wbc_main(const runtime::CommandLine& command_line) {
       sync.answered(sync.tick<0>());
     }
   }
+  const bool wrong_rate = rate_check.status() == runtime::HalRateStatus::kMismatch;
+  if (wrong_rate) {
+    heartbeat.set_state(ProcessState::kFault);
+    GROOVE_LOG_ERROR("%s", rate_check.mismatch_message(parameters.source()).c_str());
+  }
   GROOVE_LOG_INFO("stopping: %llu ticks controlled, %llu idle, %llu skipped; rejected %llu hal/state, %llu reference, "
                   "%llu base state",
                   static_cast<unsigned long long>(computed), static_cast<unsigned long long>(idle),
                   static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(hal_rejects.count()),
                   static_cast<unsigned long long>(reference_rejects.count()),
                   static_cast<unsigned long long>(base_rejects.count()));
-  return 0;
+  return wrong_rate ? 1 : 0;
 }
 
 }  // namespace

@@ -3,13 +3,15 @@
 robot:
   urdf: ../../hal/hyq/hyq.urdf           # paths are relative to this file
   joint_map: ../../hal/hyq/hyq_joint_map.yaml
+bridge:
+  rate_hz: 1000.0                       # HAL rate: the bridge's own key, so one --set reaches every
+                                        #   process; a process behind a bridge at another rate stops
 estimator:
-  rate_hz: 1000.0
   input_timeout_s: 0.5                  # wait this long for the planner's schedule of tick k-1
   input_slack_ticks: 0                  # accept a schedule this many ticks older (real time; 0 = lockstep)
   initial_base_position_W: [0.0, 0.0, 0.5957]   # m, where the robot starts (world origin convention)
   initial_base_yaw_rad: 0.0             # the world frame's heading: the robot's at start-up
-  # IMU: sigma per sample at rate_hz; bias walks per sqrt(s)
+  # IMU: sigma per sample at bridge.rate_hz; bias walks per sqrt(s)
   gyro_noise_rad_s: 2.0e-4
   gyro_bias_prior_rad_s: 0.005
   gyro_bias_walk_rad_s_sqrt_s: 1.0e-5

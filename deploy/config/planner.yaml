@@ -5,8 +5,10 @@
 robot:
   urdf: ../../hal/hyq/hyq.urdf           # paths are relative to this file
   joint_map: ../../hal/hyq/hyq_joint_map.yaml
+bridge:
+  rate_hz: 1000.0            # HAL rate (one reference per hal/state tick): the bridge's own key, so one
+                             #   --set reaches every process; a process behind a bridge at another rate stops
 planner:
-  rate_hz: 1000.0            # HAL rate: one reference per hal/state tick
   input_timeout_s: 0.5       # wait this long for the inputs of a tick before skipping it
   input_slack_ticks: 0       # accept inputs this many ticks older (real time; 0 = lockstep: tick k itself)
 gait:                        # crawl order LH, LF, RH, RF; one cycle = 4 x (shift + swing)

@@ -1,8 +1,9 @@
 # groove-scenario: drives a simulated run (activates the bridge) and judges it against
 # sim/ground_truth as it goes (components/evaluation/.../run_evaluator.hpp has the definitions).
 # Simulation only: it needs the bridge's ground truth.
+bridge:
+  rate_hz: 1000.0            # HAL rate: the bridge's own key, so one --set reaches every process
 scenario:
-  rate_hz: 1000.0            # HAL rate of the bridge
   activate: true             # request activation of the bridge (system/mode) at the first tick
   settle_s: 1.0              # sim time before the figures are judged
   time_limit_s: 400.0        # sim time; the run ends here if nothing else ended it

@@ -2,8 +2,10 @@
 robot:
   urdf: ../../hal/hyq/hyq.urdf           # paths are relative to this file
   joint_map: ../../hal/hyq/hyq_joint_map.yaml
+bridge:
+  rate_hz: 1000.0            # HAL rate (the wbc answers every hal/state tick): the bridge's own key, so one
+                             #   --set reaches every process; a process behind a bridge at another rate stops
 wbc:
-  rate_hz: 1000.0            # HAL rate the controller runs at (it answers every hal/state tick)
   decimation: 1              # compute every N-th tick, hold the torques between (6 at an 800 Hz bridge is the paper's 133 Hz)
   input_timeout_s: 0.5       # wait this long for the inputs of a tick before skipping it
   input_slack_ticks: 0       # accept inputs this many ticks older (real time; 0 = lockstep: tick k itself)
