@@ -23,6 +23,7 @@
 #include "groove/runtime/conversions.hpp"
 #include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
+#include "groove/runtime/json.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
 #include "groove/runtime/reject_counter.hpp"
@@ -48,6 +49,12 @@ struct Limits {
   double max_drift_percent = 0.0;
 };
 
+// Checked like the limits, reported as warnings: the honest limits, failing from Step 14 on.
+struct WarningLimits {
+  double min_actual_grf_in_controller_cone_percent = 0.0;
+  double max_stance_slip_from_touchdown_m = 0.0;
+};
+
 struct ScenarioConfig {
   evaluation::EvaluationConfig evaluation;
   bool activate = true;
@@ -58,6 +65,7 @@ struct ScenarioConfig {
   double discovery_timeout_s = 0.0;
   bool fail_on_limits = false;
   Limits limits;
+  WarningLimits warnings;
 };
 
 ScenarioConfig load_config(const runtime::Parameters& p) {
@@ -72,6 +80,7 @@ ScenarioConfig load_config(const runtime::Parameters& p) {
   c.discovery_timeout_s = p.get_double("scenario.discovery_timeout_s", {0.1, 600.0});
   c.evaluation.fall_tilt_deg = p.get_double("scenario.fall_tilt_deg", {1.0, 90.0});
   c.evaluation.fall_drop_m = p.get_double("scenario.fall_drop_m", {0.01, 2.0});
+  c.evaluation.loaded_force_N = p.get_double("scenario.loaded_force_N", {1e-3, 1e4});
   c.fail_on_limits = p.get_bool("scenario.fail_on_limits");
   Limits& l = c.limits;
   l.min_distance_m = p.get_double("limits.min_distance_m", {0.0, 1e3});
@@ -84,6 +93,10 @@ ScenarioConfig load_config(const runtime::Parameters& p) {
   l.max_height_error_m = p.get_double("limits.max_height_error_m", {0.0, 10.0});
   l.max_roll_pitch_error_deg = p.get_double("limits.max_roll_pitch_error_deg", {0.0, 180.0});
   l.max_drift_percent = p.get_double("limits.max_drift_percent", {0.0, 1e3});
+  WarningLimits& w = c.warnings;
+  w.min_actual_grf_in_controller_cone_percent =
+      p.get_double("warnings.min_actual_grf_in_controller_cone_percent", {0.0, 100.0});
+  w.max_stance_slip_from_touchdown_m = p.get_double("warnings.max_stance_slip_from_touchdown_m", {0.0, 10.0});
   p.require_all_used();
   return c;
 }
@@ -139,14 +152,32 @@ std::vector<std::string> violations(const evaluation::Summary& s, const Limits& 
   return v;
 }
 
+std::vector<std::string> warnings(const evaluation::Summary& s, const WarningLimits& w) {
+  std::vector<std::string> v;
+  if (s.actual_grf.in_controller_cone_percent < w.min_actual_grf_in_controller_cone_percent) {
+    v.push_back(format("actual_grf_in_controller_cone_percent", s.actual_grf.in_controller_cone_percent, "<",
+                       w.min_actual_grf_in_controller_cone_percent));
+  }
+  if (s.max_stance_slip_from_touchdown_m > w.max_stance_slip_from_touchdown_m) {
+    v.push_back(format("max_stance_slip_from_touchdown_m", s.max_stance_slip_from_touchdown_m, ">",
+                       w.max_stance_slip_from_touchdown_m));
+  }
+  return v;
+}
+
+std::string json_list(const std::vector<std::string>& items) {
+  std::string json = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) json += (i ? ", " : "") + runtime::json_string(items[i]);
+  return json + "]";
+}
+
 std::string verdict_json(const evaluation::Summary& summary, EndReason end, const std::vector<std::string>& failed,
-                         double wall_s) {
+                         const std::vector<std::string>& warned, double wall_s) {
   std::string json = "{\n\"end\": \"" + std::string(to_string(end)) + "\",\n\"passed\": " + (failed.empty() ? "true" : "false") +
-                     ",\n\"violations\": [";
-  for (std::size_t i = 0; i < failed.size(); ++i) json += (i ? ", \"" : "\"") + failed[i] + "\"";
+                     ",\n\"violations\": " + json_list(failed) + ",\n\"warnings\": " + json_list(warned);
   char wall[64];
   std::snprintf(wall, sizeof wall, "%.3f", wall_s);
-  json += "],\n\"wall_time_s\": " + std::string(wall) + ",\n\"summary\": " + evaluation::to_json(summary) + "}\n";
+  json += ",\n\"wall_time_s\": " + std::string(wall) + ",\n\"summary\": " + evaluation::to_json(summary) + "}\n";
   return json;
 }
 
@@ -339,6 +370,7 @@ int scenario_main(const runtime::CommandLine& command_line) {
   }
   const evaluation::Summary summary = evaluator.summary();
   const auto failed = violations(summary, config.limits, end);
+  const auto warned = warnings(summary, config.warnings);
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   GROOVE_LOG_INFO("run ended (%s) at sim %.3f s after %.1f s wall: distance %.3f m in %.1f s of crawl (%.4f m/s), "
                   "%llu steps, fell %s, max stance slip %.2f mm (%s), GRFs inside %.3f %%, max CoM error %.1f mm",
@@ -351,9 +383,22 @@ int scenario_main(const runtime::CommandLine& command_line) {
                     "(%.2f %%)", summary.velocity_rmse_m_s, summary.max_height_error_m * 1e3,
                     summary.max_roll_pitch_error_deg, summary.horizontal_drift_m, summary.horizontal_drift_percent);
   }
+  GROOVE_LOG_INFO("actual stance forces (ground truth, f_n > %.0f N): %.2f %% inside the controller's cone (mu %.2f), "
+                  "%.2f %% inside the true cone (mu %.2f), largest |f_t|/f_n %.3f (%s at %.2f s); desired: %.2f %% / "
+                  "%.2f %%, largest %.3f; slip from touch-down %.2f mm, start-up slide %.2f mm (%s), longest stance "
+                  "drift path %.2f mm (%s); feedback ratio %.1f %% (joint PD %.1f %%, swing impedance %.1f %%)",
+                  config.evaluation.loaded_force_N, summary.actual_grf.in_controller_cone_percent,
+                  summary.mu_controller_min, summary.actual_grf.in_true_cone_percent, summary.mu_true_min,
+                  summary.actual_grf.max_friction_ratio, summary.actual_grf.max_friction_ratio_foot.c_str(),
+                  summary.actual_grf.max_friction_ratio_at_s, summary.desired_grf.in_controller_cone_percent,
+                  summary.desired_grf.in_true_cone_percent, summary.desired_grf.max_friction_ratio,
+                  summary.max_stance_slip_from_touchdown_m * 1e3, summary.settle_slip_m * 1e3,
+                  summary.settle_slip_foot.c_str(), summary.max_stance_drift_path_m * 1e3, summary.max_drift_foot.c_str(),
+                  100.0 * summary.feedback_ratio, 100.0 * summary.joint_feedback_ratio, 100.0 * summary.swing_feedback_ratio);
   for (const auto& violation : failed) GROOVE_LOG_ERROR("limit violated: %s", violation.c_str());
+  for (const auto& warning : warned) GROOVE_LOG_WARN("warning (limit from Step 14 on): %s", warning.c_str());
   if (failed.empty()) GROOVE_LOG_INFO("verdict: every limit holds");
-  const std::string json = verdict_json(summary, end, failed, wall_s);
+  const std::string json = verdict_json(summary, end, failed, warned, wall_s);
   if (summary_file) {
     std::ofstream out(*summary_file);
     out << json;

@@ -13,6 +13,7 @@ scenario:
   discovery_timeout_s: 60.0  # wall time to wait for the bridge's ground truth
   fall_tilt_deg: 30.0        # fell: the base tilted more than this
   fall_drop_m: 0.15          # fell: the CoM dropped more than this below its start height
+  loaded_force_N: 20.0       # cone figures: a contact counts as loaded above this true normal force
   fail_on_limits: false      # exit 1 when a limit below is violated (tests); false: report only
 limits:                      # checked at the end of the run
   min_distance_m: 0.0                 # CoM travel
@@ -26,3 +27,6 @@ limits:                      # checked at the end of the run
   max_height_error_m: 0.01
   max_roll_pitch_error_deg: 0.5
   max_drift_percent: 2.0
+warnings:                    # checked like the limits, reported as warnings (failing limits from Step 14 on)
+  min_actual_grf_in_controller_cone_percent: 99.0   # actual (ground-truth) loaded stance forces inside the mu_controller cone
+  max_stance_slip_from_touchdown_m: 0.002           # net slip per stance phase, counted from the first touch-down
