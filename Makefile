@@ -3,6 +3,7 @@
 #   make demo   install, build, run the main scenario with every component as its own process
 # Other targets: build, bench, clean. BUILD_DIR and JOBS can be overridden.
 #   make soak   SOAK_MINUTES (30) minutes of the real-time V-groove walk forward and back: misses, latency, RSS (deploy/soak.sh; not in CI)
+#   make envelope  the shipped sweeps of deploy/sweeps/ (terrain, robot, rates; groove-sweep) into BUILD_DIR/envelope/<name>/ (not in CI)
 # Fuzzing and sanitizers (tests/fuzz/README.md), each in its own build folder:
 #   make fuzz-ci    the libFuzzer targets (clang) for FUZZ_CI_SECONDS each; `make test` runs it after
 #                   the CTest suite (the clang build ~2.5 min cold on 2 cores, the fuzzing ~1 min)
@@ -50,6 +51,13 @@ demo: build
 
 soak: build
 	@deploy/soak.sh $(BUILD_DIR)
+
+# Every sweep runs even when one fails; ENVELOPE_ARGS go to each groove-sweep (e.g. --resume, --jobs 1).
+.PHONY: envelope
+envelope: build
+	@status=0; for sweep in vgroove-terrain vgroove-robot vgroove-rates; do \
+	  $(BUILD_DIR)/bin/groove-sweep deploy/sweeps/$$sweep.yaml --out $(BUILD_DIR)/envelope/$$sweep $(ENVELOPE_ARGS) || status=1; \
+	done; exit $$status
 
 bench: build
 	@cmake --build $(BUILD_DIR) --target bench

@@ -2,6 +2,10 @@
 // be ready (its heartbeat on system/heartbeat), prefixes their output, supervises them and stops
 // them all cleanly. A required process that exits fails the launch with its name and exit code;
 // the process marked ends_launch ends it successfully by exiting 0; then the `after` steps run.
+// --without NAME leaves a process out (a sweep's runs drop the recorder and the report); --check
+// validates the launch with its --set values and --without names, and exits without starting
+// anything (groove-sweep checks every cell so). A --set on the command line overrides the same
+// key set in the launch file's arguments: it is passed after them, and the last --set wins.
 
 #include <chrono>
 #include <ctime>
@@ -108,10 +112,26 @@ std::optional<std::string> supervise_until(launch::Supervisor& supervisor, const
   return std::nullopt;
 }
 
+// --check: what a start would resolve (arguments, executables), printed, and nothing started.
+int check(const Run& run, const std::optional<std::string>& host) {
+  std::string plan;
+  for (const auto* list : {&run.description.processes, &run.description.after}) {
+    for (const auto& spec : *list) {
+      if (host && spec.host != *host) continue;
+      const std::string executable = launch::find_executable(spec.executable, run.self);
+      plan += "\n  " + std::string(list == &run.description.after ? "after " : "") + spec.name + ": " + executable;
+      for (const auto& argument : arguments_of(run, spec)) plan += " " + argument;
+    }
+  }
+  std::printf("check: launch '%s' ok:%s\n", run.description.name.c_str(), plan.c_str());
+  return 0;
+}
+
 int launch_main(const runtime::CommandLine& command_line) {
   if (command_line.positionals().size() != 1) throw runtime::UsageError("expected exactly one launch FILE (see --help)");
   if (command_line.has("config")) throw runtime::UsageError("--config is per process: set it in the launch file");
-  const auto description = launch::load_launch_file(command_line.positionals()[0]);
+  auto description = launch::load_launch_file(command_line.positionals()[0]);
+  launch::leave_out(description, command_line.values("without"));
   const auto host = command_line.value("host");
   if (host) {
     const auto hosts = description.hosts();
@@ -121,10 +141,11 @@ int launch_main(const runtime::CommandLine& command_line) {
   }
   Run run{description, launch::resolve_overrides(description, command_line.values("set")), {}, {}, ""};
   const std::string out = fs::absolute(command_line.value("out").value_or(default_out_dir())).string();
-  fs::create_directories(out);
   run.self = fs::canonical("/proc/self/exe").string();
   run.variables = {{"out", out}, {"launch_dir", description.directory}, {"source_dir", GROOVE_SOURCE_DIR},
                    {"host", host.value_or("")}};
+  if (command_line.has("check")) return check(run, host);
+  fs::create_directories(out);
 
   runtime::DdsOptions dds = command_line.dds_options();
   if (!description.dds_profile.empty() && !command_line.has("dds-profile")) dds.profile = description.dds_profile;
@@ -204,8 +225,16 @@ int launch_main(const runtime::CommandLine& command_line) {
 
 int main(int argc, char** argv) {
   return groove::runtime::run_main(
-      "groove-launch", argc, argv, "groove-launch FILE [--set key=value ...] [--host NAME] [--out DIR]",
+      "groove-launch", argc, argv,
+      "groove-launch FILE [--set key=value ...] [--without NAME ...] [--host NAME] [--out DIR] [--check]\n"
+      "  --set reaches every process whose parameter file has the key, after the process's own arguments\n"
+      "  (so it overrides a --set written in the launch file); a key no process has is an error.",
       {{"host", groove::runtime::OptionKind::kValue, "start only the processes of this host group"},
-       {"out", groove::runtime::OptionKind::kValue, "folder for logs and recordings (default build/runs/<time>)"}},
+       {"out", groove::runtime::OptionKind::kValue, "folder for logs and recordings (default build/runs/<time>)"},
+       {"without", groove::runtime::OptionKind::kRepeated,
+        "leave this process (or after-step) out, e.g. recorder, report; not one that ends the launch"},
+       {"check", groove::runtime::OptionKind::kFlag,
+        "validate the launch with the --set and --without options (parameter files, keys, variables, "
+        "executables), print what would start, and exit without starting anything"}},
       launch_main);
 }

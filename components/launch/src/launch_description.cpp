@@ -11,73 +11,24 @@
 #include <yaml-cpp/yaml.h>
 
 #include "groove/runtime/parameters.hpp"
+#include "yaml_reader.hpp"
 
 namespace groove::launch {
-namespace {
+namespace detail {
 
 namespace fs = std::filesystem;
 
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw LaunchError(source_ + ": key '" + key + "': " + problem);
+YAML::Node load_yaml(const std::string& yaml_text, const std::string& source) {
+  try {
+    return YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& error) {
+    throw LaunchError(source + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
+                      ": YAML syntax error: " + error.msg);
   }
+}
 
-  static std::string text(const YAML::Node& node) {
-    if (node.IsScalar()) return node.Scalar();
-    YAML::Emitter out;
-    out << YAML::Flow << node;
-    return out.c_str();
-  }
-
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(key, "value '" + text(node) + "' is not a non-empty string");
-    return node.Scalar();
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    const std::string value = node.IsScalar() ? node.Scalar() : text(node);
-    if (value == "true") return true;
-    if (value == "false") return false;
-    fail(key, "value '" + value + "' is not a boolean (true or false)");
-  }
-
-  double positive(const YAML::Node& node, const std::string& key) const {
-    const std::string value = node.IsScalar() ? node.Scalar() : text(node);
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !(number > 0.0) || number > 1e6) {
-      fail(key, "value '" + value + "' is not a positive number of seconds");
-    }
-    return number;
-  }
-
-  std::vector<std::string> strings(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) fail(key, "value '" + text(node) + "' is not a list");
-    std::vector<std::string> values;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      if (!node[i].IsScalar()) fail(key + "[" + std::to_string(i) + "]", "value '" + text(node[i]) + "' is not a string");
-      values.push_back(node[i].Scalar());
-    }
-    return values;
-  }
-
-  void only_keys(const YAML::Node& node, const std::string& key, const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(key, "value '" + text(node) + "' is not a map");
-    for (const auto& entry : node) {
-      const std::string name = text(entry.first);  // a key that is not a string is unknown too
-      if (allowed.count(name) == 0) fail(key.empty() ? name : key + "." + name, "unknown key");
-    }
-  }
-
- private:
-  std::string source_;
-};
-
-// fs::exists without its exception: a path the system cannot even check (too long, a file where a
-// folder should be) is a file that does not exist for a launch file (found by the launch fuzzer).
+// A path the system cannot even check (too long, a file where a folder should be) is a file that
+// does not exist for a launch file (found by the launch fuzzer).
 bool file_exists(const std::string& path) {
   std::error_code error;
   return fs::exists(path, error);
@@ -88,11 +39,29 @@ std::string resolve_path(const std::string& directory, const std::string& path) 
   return (p.is_absolute() ? p : fs::path(directory) / p).lexically_normal().string();
 }
 
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream file(path);
+  if (!file) throw LaunchError(path + ": cannot open " + what);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
 bool valid_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
 }
+
+}  // namespace detail
+
+namespace {
+
+namespace fs = std::filesystem;
+using detail::file_exists;
+using detail::Reader;
+using detail::resolve_path;
+using detail::valid_name;
 
 ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const std::string& key,
                           const std::string& directory) {
@@ -128,13 +97,7 @@ ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const st
   if (node["ready_timeout_s"]) spec.ready_timeout_s = reader.positive(node["ready_timeout_s"], at + ".ready_timeout_s");
   if (node["ends_launch"]) spec.ends_launch = reader.boolean(node["ends_launch"], at + ".ends_launch");
   if (node["realtime_priority"]) {
-    const std::string value = reader.string(node["realtime_priority"], at + ".realtime_priority");
-    char* end = nullptr;
-    const long priority = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end != '\0' || priority < 1 || priority > 99) {
-      reader.fail(at + ".realtime_priority", "value '" + value + "' is not an integer in [1, 99]");
-    }
-    spec.realtime_priority = static_cast<int>(priority);
+    spec.realtime_priority = static_cast<int>(reader.integer(node["realtime_priority"], at + ".realtime_priority", 1, 99));
   }
   if (node["environment"]) {
     const YAML::Node environment = node["environment"];
@@ -170,23 +133,13 @@ std::vector<std::string> LaunchDescription::hosts() const {
 }
 
 LaunchDescription load_launch_file(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw LaunchError(path + ": cannot open launch file");
-  std::stringstream text;
-  text << file.rdbuf();
-  const fs::path absolute = fs::absolute(path);
-  return parse_launch_text(text.str(), path, absolute.parent_path().string());
+  const std::string text = detail::read_text_file(path, "launch file");
+  return parse_launch_text(text, path, fs::absolute(path).parent_path().string());
 }
 
 LaunchDescription parse_launch_text(const std::string& yaml_text, const std::string& source,
                                     const std::string& directory) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw LaunchError(source + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
-                      ": YAML syntax error: " + error.msg);
-  }
+  const YAML::Node root = detail::load_yaml(yaml_text, source);
   const Reader reader(source);
   reader.only_keys(root, "", {"launch", "processes", "after"});
   LaunchDescription description;
@@ -218,6 +171,31 @@ LaunchDescription parse_launch_text(const std::string& yaml_text, const std::str
     }
   }
   return description;
+}
+
+void leave_out(LaunchDescription& description, const std::vector<std::string>& names) {
+  for (const auto& name : names) {
+    bool found = false;
+    for (auto* list : {&description.processes, &description.after}) {
+      const auto it = std::find_if(list->begin(), list->end(), [&](const ProcessSpec& p) { return p.name == name; });
+      if (it == list->end()) continue;
+      if (it->ends_launch) {
+        throw LaunchError(description.source + ": --without " + name + ": the process ends the launch (ends_launch); "
+                          "it cannot be left out");
+      }
+      list->erase(it);
+      found = true;
+    }
+    if (!found) {
+      std::string known;
+      for (const auto* list : {&description.processes, &description.after}) {
+        for (const auto& process : *list) known += (known.empty() ? "" : ", ") + process.name;
+      }
+      throw LaunchError(description.source + ": --without " + name + ": the launch has no process '" + name +
+                        "' (it has: " + known + ")");
+    }
+  }
+  if (description.processes.empty()) throw LaunchError(description.source + ": --without left no process to start");
 }
 
 std::map<std::string, std::vector<std::string>> resolve_overrides(const LaunchDescription& description,

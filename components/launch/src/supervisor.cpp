@@ -25,7 +25,7 @@ std::string ProcessExit::describe() const {
   return "exited with code " + std::to_string(exit_code);
 }
 
-Supervisor::Supervisor(std::string log_dir) : log_dir_(std::move(log_dir)) {
+Supervisor::Supervisor(std::string log_dir, bool echo) : log_dir_(std::move(log_dir)), echo_(echo) {
   if (!log_dir_.empty()) fs::create_directories(log_dir_);
 }
 
@@ -104,6 +104,10 @@ void Supervisor::forward(Child& child, bool flush_partial) {
     }
     break;
   }
+  if (!echo_) {
+    child.partial_line.clear();
+    return;
+  }
   std::size_t start = 0;
   for (std::size_t newline; (newline = child.partial_line.find('\n', start)) != std::string::npos; start = newline + 1) {
     std::printf("[%s] %.*s\n", child.name.c_str(), static_cast<int>(newline - start), child.partial_line.data() + start);
@@ -172,8 +176,10 @@ void Supervisor::stop_all(std::chrono::milliseconds grace) {
     while (waitpid(it->pid, &status, WNOHANG) != it->pid) {
       forward(*it, false);
       if (std::chrono::steady_clock::now() >= deadline) {
-        std::printf("[%s] did not stop within %lld ms of SIGTERM: SIGKILL\n", it->name.c_str(),
-                    static_cast<long long>(grace.count()));
+        if (echo_) {
+          std::printf("[%s] did not stop within %lld ms of SIGTERM: SIGKILL\n", it->name.c_str(),
+                      static_cast<long long>(grace.count()));
+        }
         kill(it->pid, SIGKILL);
         waitpid(it->pid, &status, 0);
         break;

@@ -101,5 +101,34 @@ TEST(LaunchDescription, OverridesGoToTheProcessesThatHaveTheKey) {
   EXPECT_THROW(resolve_overrides(d, {"novalue"}), LaunchError);
 }
 
+TEST(LaunchDescription, LeavesOutNamedProcessesButNotTheOneThatEndsTheLaunch) {
+  const std::string text =
+      "launch: {name: n}\n"
+      "processes:\n"
+      "  - {name: recorder, executable: groove-topic}\n"
+      "  - {name: scenario, executable: groove-scenario, ends_launch: true}\n"
+      "after:\n"
+      "  - {name: report, executable: groove-report}\n";
+  auto d = parse_launch_text(text, "t.yaml", "/tmp");
+  leave_out(d, {"recorder", "report"});
+  ASSERT_EQ(d.processes.size(), 1U);
+  EXPECT_EQ(d.processes[0].name, "scenario");
+  EXPECT_TRUE(d.after.empty());
+
+  auto again = parse_launch_text(text, "t.yaml", "/tmp");
+  try {
+    leave_out(again, {"recordr"});
+    FAIL() << "an unknown name was accepted";
+  } catch (const LaunchError& error) {
+    EXPECT_STREQ(error.what(), "t.yaml: --without recordr: the launch has no process 'recordr' (it has: recorder, scenario, report)");
+  }
+  try {
+    leave_out(again, {"scenario"});
+    FAIL() << "the process that ends the launch was left out";
+  } catch (const LaunchError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("--without scenario: the process ends the launch (ends_launch)"));
+  }
+}
+
 }  // namespace
 }  // namespace groove::launch

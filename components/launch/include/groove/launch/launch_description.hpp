@@ -77,9 +77,16 @@ LaunchDescription load_launch_file(const std::string& path);
 LaunchDescription parse_launch_text(const std::string& yaml_text, const std::string& source,
                                     const std::string& directory);
 
+// Leaves the named processes (of `processes` or `after`) out of the launch: groove-launch
+// --without NAME, e.g. the recorder and the report of a sweep's runs. A name the launch does not
+// have, and a process that ends the launch (ends_launch), are errors.
+void leave_out(LaunchDescription& description, const std::vector<std::string>& names);
+
 // Resolves each `key=value` to the processes whose parameter file has that key, and returns, per
 // process name, the --set arguments to pass it. A key no process has is an error (typos must not
-// be silently ignored).
+// be silently ignored). groove-launch passes them after the process's own `arguments`, and a
+// process applies its --set options in order, so a launch-level --set overrides the same key
+// set in the launch file (vgroove.yaml's planner `--set scenario.distance_m=2.55`).
 std::map<std::string, std::vector<std::string>> resolve_overrides(const LaunchDescription& description,
                                                                   const std::vector<std::string>& assignments);
 

@@ -24,8 +24,9 @@ struct ProcessExit {
 
 class Supervisor {
  public:
-  // `log_dir`: where <name>.log files go (created); empty: no log files.
-  explicit Supervisor(std::string log_dir);
+  // `log_dir`: where <name>.log files go (created); empty: no log files. `echo` false: the output
+  // goes to the log files only (groove-sweep keeps each run's output in its cell's folder).
+  explicit Supervisor(std::string log_dir, bool echo = true);
   ~Supervisor();
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
@@ -58,6 +59,7 @@ class Supervisor {
   void close_child_files(Child& child);
 
   std::string log_dir_;
+  bool echo_;
   std::vector<Child> children_;
 };
 
