@@ -108,9 +108,13 @@ launch::DomainRange parse_domains(const std::string& text) {
 
 Options parse(const runtime::CommandLine& command_line) {
   if (command_line.positionals().size() != 1) throw runtime::UsageError("expected exactly one SWEEP file (see --help)");
-  for (const char* option : {"config", "domain"}) {
+  // The common options of every groove program that a sweep does not take: each cell's launch
+  // file names its DDS profile and parameter files, the sweep its domains.
+  for (const char* option : {"config", "domain", "dds-profile", "dds-profiles-file", "dds-interface", "dds-security-dir",
+                             "dds-identity"}) {
     if (command_line.has(option)) {
-      throw runtime::UsageError(std::string("--") + option + " is per cell: the sweep sets it (--domains for the domains)");
+      throw runtime::UsageError(std::string("--") + option +
+                                " is per cell: the launch file sets it (--domains for the cells' domains)");
     }
   }
   Options o;
