@@ -126,9 +126,7 @@ CellResult classify(const std::string& scenario_json, const std::string& source,
   const YAML::Node summary = (*root)["summary"];
   result.end = scalar((*root)["end"]);
   result.distance_m = number(summary["distance_m"]);
-  const auto stance_slip = number(summary["max_stance_slip_m"]);
-  const auto settle_slip = number(summary["settle_slip_m"]);
-  if (stance_slip || settle_slip) result.worst_slip_m = std::max(stance_slip.value_or(0.0), settle_slip.value_or(0.0));
+  result.worst_slip_m = number(summary["max_stance_slip_m"]);
   for (const auto& name : key_figures()) result.figures.push_back(number(summary[name]));
   result.warnings = scalars((*root)["warnings"]);
   for (const auto& warning : scalars(summary["warnings"])) result.warnings.push_back(warning);

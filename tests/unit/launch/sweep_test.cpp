@@ -169,12 +169,12 @@ TEST(SweepOutcome, WalkedStoppedSlippedFell) {
               "  \"fell\": false,\n  \"max_stance_slip_m\": 0.001,\n  \"settle_slip_m\": 0.004"), "v", kHaltLog);
   EXPECT_EQ(stopped.outcome, Outcome::kStopped);
   EXPECT_EQ(stopped.reason, "a stance foot keeps sliding (estimator): friction too low");
-  EXPECT_DOUBLE_EQ(*stopped.worst_slip_m, 0.004);  // the settle slip, the larger
+  EXPECT_DOUBLE_EQ(*stopped.worst_slip_m, 0.001);  // the verdict's slip; the start-up slide is a figure beside it
 
-  // Halted, but the settle slip is beyond the 5 mm of a safe stop.
+  // Halted, but the stance slip is beyond the 5 mm of a safe stop.
   const auto slid = classify(
       verdict("planner_halted", false, "\"run ended by planner_halted\"",
-              "  \"fell\": false,\n  \"max_stance_slip_m\": 0.001,\n  \"settle_slip_m\": 0.006"), "v", kHaltLog);
+              "  \"fell\": false,\n  \"max_stance_slip_m\": 0.006,\n  \"settle_slip_m\": 0.004"), "v", kHaltLog);
   EXPECT_EQ(slid.outcome, Outcome::kSlipped);
   EXPECT_THAT(slid.reason, HasSubstr("run ended by planner_halted"));
   EXPECT_THAT(slid.reason, HasSubstr("6.00 mm > 5 mm"));

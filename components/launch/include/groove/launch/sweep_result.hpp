@@ -12,7 +12,10 @@
 //   slipped  anything else (limits violated): the reason is the violations
 //   error    no usable scenario.json, or end == "interrupted" (the launch failed): the reason
 //            says why
-// The worst slip is max(summary.max_stance_slip_m, summary.settle_slip_m if present).
+// The worst slip is summary.max_stance_slip_m: the verdict's own slip, judged after settle_s, as
+// the verdict's limits are (Step 12 keeps them). The honest figures — slip from the first
+// touch-down, the start-up slide, the cone shares — are columns beside it, and the scenario's
+// warnings (its honest limits) are kept with each cell.
 
 #include <cstddef>
 #include <optional>
