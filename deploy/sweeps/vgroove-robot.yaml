@@ -2,8 +2,8 @@
 # controller survives of a robot that is not the one it models. The grid: a payload fixed to the
 # trunk, 0, 5 or 10 kg, at the trunk's CoM or 5 cm off it forwards, backwards, left or right
 # (15 cells); then one case per other model error, one at a time: every link's mass and inertia
-# x0.9 and x1.1, a first-order torque lag of 5 and 10 ms, sensor latency of 1 and 2 ticks
-# (6 cells). Each a 1 m crawl without the recorder and the report. hal/sim/README.md describes
+# x0.9 and x1.1, a first-order torque lag of 5 and 10 ms, sensor latency of 1 and 2 ticks, joint
+# Coulomb friction of 1 and 2 N m (8 cells). Each a 1 m crawl without the recorder and the report. hal/sim/README.md describes
 # the models behind the keys.
 sweep:
   name: vgroove-robot
@@ -24,3 +24,5 @@ sweep:
     - ["sim.actuators.lag_time_constant_s=0.01"]
     - ["sim.noise.latency_ticks=1"]
     - ["sim.noise.latency_ticks=2"]
+    - ["sim.actuators.coulomb_friction_Nm=1.0"]
+    - ["sim.actuators.coulomb_friction_Nm=2.0"]
