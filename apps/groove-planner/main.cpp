@@ -27,7 +27,7 @@
 #include "groove/runtime/reject_counter.hpp"
 #include "groove/runtime/shutdown.hpp"
 #include "groove/runtime/tick_sync.hpp"
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 
 namespace {
 

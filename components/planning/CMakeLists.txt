@@ -9,4 +9,4 @@ groove_add_component(planning
     src/support_triangle.cpp
     src/swing_trajectory.cpp
     src/terrain_map.cpp
-  DEPS groove::model groove::sim groove::types Eigen3::Eigen)
+  DEPS groove::model groove::terrain groove::types Eigen3::Eigen)

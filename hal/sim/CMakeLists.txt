@@ -1,11 +1,9 @@
-# groove::sim — the simulated HAL: terrains (and their YAML files), the compliant stick–slip
+# groove::sim — the simulated HAL, on the terrains of groove::terrain: the compliant stick–slip
 # contact model, the integrator interface with its CVODE and RK4 implementations, a point-mass
 # contact system, sensor and actuator models, the rigid-body plant of the robot and the sim
 # driver (a driver::RobotDriver). No middleware here.
 groove_add_component(sim
   SOURCES
-    src/terrain.cpp
-    src/terrain_yaml.cpp
     src/disturbance_yaml.cpp
     src/contact_model.cpp
     src/rk4_integrator.cpp
@@ -15,6 +13,6 @@ groove_add_component(sim
     src/actuator_model.cpp
     src/robot_plant.cpp
     src/sim_driver.cpp
-  DEPS groove::types groove::model groove::driver Eigen3::Eigen
+  DEPS groove::types groove::model groove::driver groove::terrain Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                SUNDIALS::sunlinsoldense)

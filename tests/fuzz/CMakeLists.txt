@@ -90,7 +90,7 @@ groove_add_fuzzer(urdf SOURCES urdf/urdf_fuzzer.cpp DEPS groove::model
   SEEDS hal/hyq/*.urdf tests/unit/model/data/*.urdf)
 groove_add_fuzzer(launch SOURCES launch/launch_fuzzer.cpp DEPS groove::launch
   SEEDS deploy/launch/*.yaml tests/multiprocess/*/*.launch.yaml)
-groove_add_fuzzer(terrain SOURCES terrain/terrain_fuzzer.cpp DEPS groove::sim
+groove_add_fuzzer(terrain SOURCES terrain/terrain_fuzzer.cpp DEPS groove::terrain
   SEEDS deploy/config/terrain_*.yaml)
 groove_add_fuzzer(mcap SOURCES mcap/mcap_fuzzer.cpp DEPS groove_fuzz_support
   SEED_DIRS ${generated_seeds}/mcap)

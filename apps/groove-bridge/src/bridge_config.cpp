@@ -8,7 +8,7 @@
 #include "groove/bridge/start_pose.hpp"
 #include "groove/model/urdf.hpp"
 #include "groove/sim/disturbance_yaml.hpp"
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 
 namespace groove::bridge {
 

@@ -88,7 +88,7 @@ PairForce evaluate_pair(const ContactParameters& params, double mu, double depth
   return out;
 }
 
-TerrainContactModel::TerrainContactModel(Terrain terrain, const ContactParameters& params,
+TerrainContactModel::TerrainContactModel(terrain::Terrain terrain, const ContactParameters& params,
                                          std::vector<double> sphere_radii_m)
     : terrain_(std::move(terrain)), params_(params), radii_m_(std::move(sphere_radii_m)) {
   params_.validate();
@@ -111,7 +111,7 @@ TerrainContactModel::Results TerrainContactModel::make_results() const {
 void TerrainContactModel::evaluate(std::span<const SphereMotion> spheres, std::span<const double> z,
                                    std::span<double> z_dot, Results& results) const {
   const int ns = num_surfaces();
-  SurfaceContact contact;
+  terrain::SurfaceContact contact;
   for (int i = 0; i < num_spheres(); ++i) {
     const SphereMotion& motion = spheres[static_cast<std::size_t>(i)];
     SphereResult& sphere = results.spheres[static_cast<std::size_t>(i)];
@@ -122,7 +122,7 @@ void TerrainContactModel::evaluate(std::span<const SphereMotion> spheres, std::s
       const std::size_t offset = 2 * pair_index;
       const Eigen::Vector2d z_pair(z[offset], z[offset + 1]);
       PairResult& pair = results.pairs[pair_index];
-      const Surface& surface = terrain_.surface(s);
+      const terrain::Surface& surface = terrain_.surface(s);
       if (terrain_.contact(s, motion.p_WC, radius(i), contact)) {
         const Eigen::Vector3d r_CP = contact.p_WP - motion.p_WC;
         const Eigen::Vector3d v_P = motion.v_WC + motion.w_W.cross(r_CP);

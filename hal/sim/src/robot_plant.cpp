@@ -50,7 +50,7 @@ ActuatorConfig actuators_from_urdf(const model::Model& model, const model::Joint
   return config;
 }
 
-RobotPlant::RobotPlant(model::Model model, const model::JointMapSpec& joint_map, Terrain terrain,
+RobotPlant::RobotPlant(model::Model model, const model::JointMapSpec& joint_map, terrain::Terrain terrain,
                        const PlantConfig& config)
     : model_(std::move(model)),
       joint_map_(model_, joint_map),

@@ -16,7 +16,7 @@
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
 #include "groove/runtime/shutdown.hpp"
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 
 namespace {
 

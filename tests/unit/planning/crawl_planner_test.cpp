@@ -19,7 +19,7 @@
 #include "groove/model/kinematics.hpp"
 #include "groove/planning/min_jerk.hpp"
 #include "groove/planning/support_triangle.hpp"
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 #include "groove/testing/allocation_counter.hpp"
 #include "perfect_tracking.hpp"
 

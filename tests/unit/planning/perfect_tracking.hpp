@@ -25,7 +25,7 @@
 #include "groove/model/model.hpp"
 #include "groove/model/rnea.hpp"
 #include "groove/model/urdf.hpp"
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 #include "groove/types/hal.hpp"
 #include "groove/types/state.hpp"
 

@@ -1,6 +1,5 @@
 groove_add_unit_test(sim_test
   SOURCES
-    terrain_test.cpp
     contact_model_test.cpp
     integrator_test.cpp
     sensor_model_test.cpp

@@ -30,7 +30,7 @@
 #include "groove/model/joint_map.hpp"
 #include "groove/model/model.hpp"
 #include "groove/sim/sim_driver.hpp"
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
 namespace groove::bridge {
 

@@ -106,7 +106,7 @@
 #include "groove/planning/robot_kinematics.hpp"
 #include "groove/planning/swing_trajectory.hpp"
 #include "groove/planning/terrain_map.hpp"
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 #include "groove/types/hal.hpp"
 #include "groove/types/mode_names.hpp"
 #include "groove/types/state.hpp"

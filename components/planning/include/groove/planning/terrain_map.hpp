@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
 namespace groove::planning {
 

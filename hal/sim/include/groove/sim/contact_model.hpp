@@ -43,7 +43,7 @@
 
 #include <Eigen/Core>
 
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
 namespace groove::sim {
 
@@ -120,13 +120,13 @@ class TerrainContactModel {
   };
 
   // Throws std::invalid_argument for invalid parameters or a non-positive radius.
-  TerrainContactModel(Terrain terrain, const ContactParameters& params,
+  TerrainContactModel(terrain::Terrain terrain, const ContactParameters& params,
                       std::vector<double> sphere_radii_m);
 
   int num_spheres() const { return static_cast<int>(radii_m_.size()); }
   int num_surfaces() const { return terrain_.size(); }
   int state_size() const { return 2 * num_spheres() * num_surfaces(); }
-  const Terrain& terrain() const { return terrain_; }
+  const terrain::Terrain& terrain() const { return terrain_; }
   const ContactParameters& parameters() const { return params_; }
   double radius(int sphere) const { return radii_m_[static_cast<std::size_t>(sphere)]; }
 
@@ -138,7 +138,7 @@ class TerrainContactModel {
                 std::span<double> z_dot, Results& results) const;
 
  private:
-  Terrain terrain_;
+  terrain::Terrain terrain_;
   ContactParameters params_;
   std::vector<double> radii_m_;
 };

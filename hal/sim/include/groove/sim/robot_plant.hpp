@@ -74,7 +74,7 @@ class RobotPlant final : public ContinuousSystem {
  public:
   // Throws std::invalid_argument for an invalid config, a joint map naming a joint or frame the
   // model lacks, or a foot frame whose body carries no collision sphere.
-  RobotPlant(model::Model model, const model::JointMapSpec& joint_map, Terrain terrain,
+  RobotPlant(model::Model model, const model::JointMapSpec& joint_map, terrain::Terrain terrain,
              const PlantConfig& config);
 
   int state_size() const override { return nq_ + nv_ + contact_.state_size(); }

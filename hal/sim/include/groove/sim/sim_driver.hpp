@@ -52,7 +52,7 @@
 #include "groove/sim/cvode_integrator.hpp"
 #include "groove/sim/robot_plant.hpp"
 #include "groove/sim/sensor_model.hpp"
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 #include "groove/types/hal.hpp"
 #include "groove/types/state.hpp"
 

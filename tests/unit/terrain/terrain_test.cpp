@@ -1,6 +1,6 @@
 // Terrain geometry, the builders, and the YAML files (the project's own in deploy/config/ and
 // malformed ones, whose errors must name file, key and value).
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 #include "groove/testing/allocation_counter.hpp"
 
-namespace groove::sim {
+namespace groove::terrain {
 namespace {
 
 constexpr double kFootRadius = 0.02175;  // HyQ's foot sphere (FACTS §4)
@@ -200,6 +200,24 @@ TEST(TerrainFiles, HyqNominalStanceFeetStandOnTheGrooveWalls) {
   }
 }
 
+TEST(TerrainYaml, WallOverridesChangeEveryWallAndNothingElse) {
+  const Terrain groove = load_terrain_file(config_path("terrain_vgroove50.yaml"), {40.0, 0.35});
+  ASSERT_EQ(groove.size(), 3);
+  for (const char* wall : {"groove.left", "groove.right"}) {
+    const Surface& s = groove.surface(groove.find(wall));
+    EXPECT_NEAR(std::acos(s.n_W.z()), 40.0 * kDeg, 1e-12) << wall;
+    EXPECT_DOUBLE_EQ(s.mu, 0.35) << wall;
+  }
+  EXPECT_DOUBLE_EQ(groove.surface(groove.find("groove.bottom")).mu, 0.7) << "the bottom is not a wall";
+  const Terrain as_file = load_terrain_file(config_path("terrain_vgroove50.yaml"), {0.0, 0.0});
+  EXPECT_NEAR(std::acos(as_file.surface(as_file.find("groove.left")).n_W.z()), 50.0 * kDeg, 1e-12);
+  EXPECT_DOUBLE_EQ(as_file.surface(as_file.find("groove.left")).mu, 0.7);
+  EXPECT_DOUBLE_EQ(load_terrain_file(config_path("terrain_flat.yaml"), {40.0, 0.35}).surface(0).mu, 0.8)
+      << "no groove, nothing to override";
+  EXPECT_THROW(load_terrain_file(config_path("terrain_vgroove50.yaml"), {90.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(load_terrain_file(config_path("terrain_vgroove50.yaml"), {0.0, -0.1}), std::invalid_argument);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Malformed files: the message names the file, the key path and the value
 
@@ -286,4 +304,4 @@ TEST(TerrainYaml, CompositionBoundsAndDefaults) {
 }
 
 }  // namespace
-}  // namespace groove::sim
+}  // namespace groove::terrain

@@ -1,4 +1,4 @@
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-namespace groove::sim {
+namespace groove::terrain {
 
 Eigen::AlignedBox3d Surface::unbounded() {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -189,4 +189,4 @@ std::vector<Surface> make_vgroove(const VGrooveSpec& g) {
   return surfaces;
 }
 
-}  // namespace groove::sim
+}  // namespace groove::terrain

@@ -1,11 +1,13 @@
 #pragma once
-// Terrain for the simulated plant: a set of planar surfaces, each one side of a solid, with its
-// own friction coefficient, optionally bounded. Flat ground, inclines and the V-groove of the
-// paper's experiment are all built from such surfaces (terrain_yaml.hpp loads them from files).
+// Terrain: a set of planar surfaces, each one side of a solid, with its own friction coefficient,
+// optionally bounded. Flat ground, inclines and the V-groove of the paper's experiment are all
+// built from such surfaces (terrain_yaml.hpp loads them from files). The simulated plants stand on
+// it (their contact forces are theirs: hal/sim/contact_model.hpp), the planner's known-terrain
+// option reads its planes and normals, the tools load its files.
 //
 // Geometry of one surface S (frames: W = world, z up):
 //   - the plane through p_WS with unit normal n_W; n_W points out of the solid into free space;
-//   - a fixed tangent basis (t1_W, t2_W) with t1 × t2 = n: the contact model keeps its
+//   - a fixed tangent basis (t1_W, t2_W) with t1 × t2 = n: a plant's contact model keeps its
 //     tangential (stick-anchor) state in these coordinates;
 //   - bounds_W: an axis-aligned box in world coordinates; a contact exists only where the contact
 //     point (the foot centre projected onto the plane) lies in the box. Unbounded by default.
@@ -15,7 +17,8 @@
 // for δ > 0 with the contact point on the plane, p_WP = c − (r − δ) n_W, i.e. the centre's
 // projection. Overlapping unbounded surfaces behave like the union of their solids, so a convex
 // composition (a ramp rising from flat ground, a V-groove) needs no bounds at all; bounds are what
-// make concave or finite pieces (a groove of finite length, a raised patch).
+// make concave or finite pieces (a groove of finite length, a raised patch). These sphere queries
+// are geometry only (depth, normal, point, μ of each surface touched); the forces are the plant's.
 
 #include <array>
 #include <span>
@@ -25,7 +28,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace groove::sim {
+namespace groove::terrain {
 
 struct Surface {
   std::string name;
@@ -130,4 +133,19 @@ class Terrain {
   std::vector<Surface> surfaces_;
 };
 
+}  // namespace groove::terrain
+
+// Transitional (Step 13): the terrain was groove::sim's until this step, and code owned by work in
+// progress elsewhere still spells it sim::Terrain (components/planning during its crawl_planner
+// split, apps/groove-planner, apps/groove-bridge, SimConfig in hal/sim/sim_driver.hpp, the planning
+// tests). Remove this block once they say terrain::.
+namespace groove::sim {
+using terrain::make_flat;
+using terrain::make_incline;
+using terrain::make_vgroove;
+using terrain::SphereContacts;
+using terrain::Surface;
+using terrain::SurfaceContact;
+using terrain::Terrain;
+using terrain::VGrooveSpec;
 }  // namespace groove::sim

@@ -1,5 +1,5 @@
 #pragma once
-// Terrain files. Schema (lengths in m, angles in degrees, μ dimensionless; see hal/sim/README.md
+// Terrain files. Schema (lengths in m, angles in degrees, μ dimensionless; see components/terrain/README.md
 // for examples):
 //
 //   surfaces:                        # required, a non-empty list; the terrain is their union
@@ -37,9 +37,9 @@
 #include <string>
 #include <string_view>
 
-#include "groove/sim/terrain.hpp"
+#include "groove/terrain/terrain.hpp"
 
-namespace groove::sim {
+namespace groove::terrain {
 
 // What a scenario may change in a file's V-grooves without another file: every wall of every
 // vgroove surface gets this angle / μ (0: as in the file). Angle in [0, 90), μ >= 0.
@@ -52,4 +52,11 @@ Terrain load_terrain_file(const std::string& path, const WallOverrides& walls = 
 // Same, from text; `source_name` stands for the file name in error messages.
 Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name, const WallOverrides& walls = {});
 
+}  // namespace groove::terrain
+
+// Transitional (Step 13), as in terrain.hpp.
+namespace groove::sim {
+using terrain::load_terrain_file;
+using terrain::parse_terrain_yaml;
+using terrain::WallOverrides;
 }  // namespace groove::sim

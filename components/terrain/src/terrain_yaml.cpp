@@ -1,4 +1,4 @@
-#include "groove/sim/terrain_yaml.hpp"
+#include "groove/terrain/terrain_yaml.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -14,7 +14,7 @@
 
 #include "yaml_reader.hpp"
 
-namespace groove::sim {
+namespace groove::terrain {
 
 namespace {
 
@@ -186,4 +186,4 @@ Terrain load_terrain_file(const std::string& path, const WallOverrides& walls) {
   return parse_terrain_yaml(text.str(), path, walls);
 }
 
-}  // namespace groove::sim
+}  // namespace groove::terrain
