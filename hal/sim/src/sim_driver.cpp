@@ -36,16 +36,6 @@ bool finite(const Disturbance& d) {
 
 }  // namespace
 
-std::string_view to_string(DisturbanceStatus status) {
-  switch (status) {
-    case DisturbanceStatus::kOk: return "ok";
-    case DisturbanceStatus::kUnknownBody: return "no link of that name";
-    case DisturbanceStatus::kInvalid: return "non-finite value or duration <= 0";
-    case DisturbanceStatus::kTooMany: return "too many active disturbances";
-  }
-  return "unknown";
-}
-
 void InitialPose::validate() const {
   for (int j = 0; j < kNumJoints; ++j) {
     if (!std::isfinite(q_rad[j])) reject("InitialPose.q_rad[" + std::to_string(j) + "]", q_rad[j], "must be finite");
@@ -188,7 +178,7 @@ driver::DriverStatus SimDriver::on_deactivate() {
   return driver::DriverStatus::kOk;
 }
 
-double SimDriver::time_s() const { return static_cast<double>(ticks_) * period_s_; }
+double SimDriver::time_s() const noexcept { return static_cast<double>(ticks_) * period_s_; }
 
 std::span<const double> SimDriver::plant_state() const { return integrator_->state(); }
 
@@ -264,7 +254,7 @@ void SimDriver::fill_ground_truth() noexcept {
   truth_.v_WC = J_com * v;
 }
 
-DisturbanceStatus SimDriver::insert(const Disturbance& disturbance, double start_s) noexcept {
+DisturbanceStatus SimDriver::activate_disturbance(const Disturbance& disturbance, double start_s) noexcept {
   if (!finite(disturbance) || !(disturbance.duration_s > 0.0)) return DisturbanceStatus::kInvalid;
   const std::string_view name = body_name(disturbance);
   if (!model_.has_frame(name)) return DisturbanceStatus::kUnknownBody;
@@ -280,9 +270,9 @@ DisturbanceStatus SimDriver::insert(const Disturbance& disturbance, double start
   return DisturbanceStatus::kOk;
 }
 
-DisturbanceStatus SimDriver::add_disturbance(const Disturbance& disturbance) noexcept {
+DisturbanceStatus SimDriver::insert(const Disturbance& disturbance, double start_s) noexcept {
   if (!plant_) return DisturbanceStatus::kInvalid;
-  return insert(disturbance, time_s());
+  return activate_disturbance(disturbance, start_s);
 }
 
 void SimDriver::update_wrenches(double t_s) noexcept {
@@ -290,7 +280,7 @@ void SimDriver::update_wrenches(double t_s) noexcept {
   const double due = t_s + 1e-3 * period_s_;
   while (next_scheduled_ < config_.disturbances.size() && config_.disturbances[next_scheduled_].start_s <= due) {
     const ScheduledDisturbance& d = config_.disturbances[next_scheduled_++];
-    insert(d.disturbance, d.start_s);
+    activate_disturbance(d.disturbance, d.start_s);
   }
   for (std::size_t i = 0; i < active_count_;) {
     if (active_[i].end_s <= due) {

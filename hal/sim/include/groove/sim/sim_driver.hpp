@@ -1,7 +1,8 @@
 #pragma once
-// The simulated robot behind the HAL interface: a RobotDriver whose robot is a RobotPlant
-// (robot_plant.hpp) integrated tick by tick, with sensor noise (sensor_model.hpp), ground truth
-// and external disturbances.
+// The simulated robot behind the HAL interface: a driver::SimulatedDriver (a RobotDriver with
+// ground truth and disturbances, hal/driver/include/groove/driver/simulated_driver.hpp) whose
+// robot is a RobotPlant (robot_plant.hpp) integrated tick by tick, with sensor noise
+// (sensor_model.hpp), ground truth and external disturbances.
 //
 // @system SimDriver
 //   configure(DriverConfig)  period_s is the HAL period; parameters_file must be empty (the
@@ -29,13 +30,14 @@
 //
 // Disturbances: an external force (through the origin of a named link's frame) and moment, both
 // in world axes, for a duration; from the SimConfig schedule (start times) or added at run time
-// (add_disturbance(): from the next write() on). The lever arm from the body origin to the link
-// frame is taken at the start of each tick and the wrench held over the tick.
+// (add_disturbance(): from the next write() on; insert(): from a given simulated time). The
+// lever arm from the body origin to the link frame is taken at the start of each tick and the
+// wrench held over the tick.
 //
 // Plant mismatch: the plant's model is the given one (the URDF the controllers use too) with
 // ModelMismatch applied (plant_model()); ground_truth()'s CoM is the plant's.
 //
-// read(), write() and add_disturbance() are allocation-free and exception-free.
+// read(), write(), insert() and add_disturbance() are allocation-free and exception-free.
 
 #include <array>
 #include <cstdint>
@@ -47,6 +49,7 @@
 #include <Eigen/Core>
 
 #include "groove/driver/robot_driver.hpp"
+#include "groove/driver/simulated_driver.hpp"
 #include "groove/model/joint_map.hpp"
 #include "groove/model/model.hpp"
 #include "groove/sim/cvode_integrator.hpp"
@@ -123,15 +126,11 @@ struct SimConfig {
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
-enum class DisturbanceStatus : std::uint8_t {
-  kOk = 0,
-  kUnknownBody,   // no link of that name
-  kInvalid,       // a non-finite value or a duration ≤ 0
-  kTooMany,       // kMaxActiveDisturbances already active
-};
-std::string_view to_string(DisturbanceStatus status);
+// kUnknownBody, kInvalid (a non-finite value or a duration ≤ 0), kTooMany
+// (kMaxActiveDisturbances already active); driver::to_string names them.
+using DisturbanceStatus = driver::DisturbanceStatus;
 
-class SimDriver final : public driver::RobotDriver {
+class SimDriver final : public driver::SimulatedDriver {
  public:
   static constexpr std::size_t kMaxActiveDisturbances = 16;
 
@@ -140,12 +139,13 @@ class SimDriver final : public driver::RobotDriver {
   SimDriver(model::Model model, model::JointMapSpec joint_map, SimConfig config);
   ~SimDriver() override;
 
-  // An external wrench from the next tick on (sim/disturbance). Allocation-free.
-  DisturbanceStatus add_disturbance(const Disturbance& disturbance) noexcept;
+  // driver::SimulatedDriver. An external wrench from simulated time start_s on (kInvalid before
+  // configure()); add_disturbance(d), from the next tick on, is insert(d, time_s()).
+  DisturbanceStatus insert(const Disturbance& disturbance, double start_s) noexcept override;
 
   // After configure():
-  const GroundTruth& ground_truth() const { return truth_; }  // of the last read()
-  double time_s() const;
+  const GroundTruth& ground_truth() const noexcept override { return truth_; }  // of the last read()
+  double time_s() const noexcept override;
   std::uint64_t ticks() const { return ticks_; }              // writes since configure()
   std::span<const double> plant_state() const;                // x (RobotPlant layout)
   IntegratorStats integrator_stats() const;
@@ -170,7 +170,7 @@ class SimDriver final : public driver::RobotDriver {
   driver::DriverStatus on_read(HalState& state) noexcept override;
   driver::DriverStatus on_write(const driver::TorqueCommand& command) noexcept override;
 
-  DisturbanceStatus insert(const Disturbance& disturbance, double start_s) noexcept;
+  DisturbanceStatus activate_disturbance(const Disturbance& disturbance, double start_s) noexcept;
   void update_wrenches(double t_s) noexcept;
   void fill_ground_truth() noexcept;
 

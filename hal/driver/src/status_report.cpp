@@ -1,11 +1,11 @@
-#include "groove/bridge/status_report.hpp"
+#include "groove/driver/status_report.hpp"
 
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
-namespace groove::bridge {
+namespace groove::driver {
 
 namespace {
 
@@ -49,12 +49,12 @@ void StatusReporter::on_conversion_reject(std::uint64_t command_tick, std::strin
             static_cast<int>(field.size()), field.data(), static_cast<int>(problem.size()), problem.data());
 }
 
-bool StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand* command) noexcept {
+bool StatusReporter::on_step(const SafetyOutput& out, const JointCommand* command) noexcept {
   const HalStatus& s = out.status;
   if (command != nullptr) {
     if (s.rejected_commands != last_safety_rejects_) {
       if (!mode_event_unreported_) {
-        const std::string_view why = driver::to_string(out.last_rejection);
+        const std::string_view why = to_string(out.last_rejection);
         set_event("wbc/command tick %llu rejected by the safety layer: %.*s",
                   static_cast<unsigned long long>(command->tick), static_cast<int>(why.size()), why.data());
       }
@@ -68,7 +68,7 @@ bool StatusReporter::on_step(const driver::SafetyOutput& out, const JointCommand
   // activation: the event names the one it counted from.
   if (s.mode == HalMode::kActive && last_mode_ != HalMode::kActive) activation_tick_ = s.tick;
   if (s.mode != last_mode_) {
-    if (out.trip == driver::WatchdogTrip::kCommandRate) {
+    if (out.trip == WatchdogTrip::kCommandRate) {
       set_event("%s -> %s: command rate at tick %llu, %u commands in %u ticks, min %u", to_string(last_mode_),
                 to_string(s.mode), static_cast<unsigned long long>(s.tick), out.commands_in_window,
                 command_window_ticks_, min_commands_in_window_);
@@ -104,7 +104,7 @@ void StatusReporter::on_period(double period_s) noexcept {
   ++periods_;
 }
 
-const HalStatus& StatusReporter::report(const driver::SafetyOutput& out) noexcept {
+const HalStatus& StatusReporter::report(const SafetyOutput& out) noexcept {
   const HalStatus& s = out.status;
   status_.tick = s.tick;
   status_.mode = s.mode;
@@ -122,4 +122,4 @@ const HalStatus& StatusReporter::report(const driver::SafetyOutput& out) noexcep
   return status_;
 }
 
-}  // namespace groove::bridge
+}  // namespace groove::driver
