@@ -11,6 +11,7 @@ writes into DIR:
                                 every value of the other axes: the worst outcome (walked < stopped <
                                 slipped < fell < error), the smallest distance, the largest slip.
   envelope.html                 the table of every cell and the maps, self-contained (images inline)
+  envelope.md                   the table of every cell as Markdown (for the docs)
 
 Runs with Debian's python3 and python3-matplotlib (deploy/install-deps.sh installs it).
 """
@@ -123,8 +124,9 @@ def write_html(envelope, images, out_dir):
         f" of {len(cells) + len(envelope['not_run'])} cells"
         + (f"; not run: {e(', '.join(envelope['not_run']))}" if envelope["not_run"] else "") + ". "
         f"Stopped safely: the planner halted with a worst slip of at most "
-        f"{envelope['stopped_max_slip_m'] * 1e3:.0f} mm; the worst slip is the largest of the stance slip "
-        "and the settle slip.</p>",
+        f"{envelope['stopped_max_slip_m'] * 1e3:.0f} mm; the worst slip is the verdict's stance slip (net per "
+        "stance phase after settle_s). The honest figures beside it: the slip from the first touch-down, the "
+        "start-up slide, the share of the actual loaded stance forces inside the controller's cone.</p>",
     ]
     if images:
         parts.append("<h2>Maps</h2>")
@@ -138,7 +140,8 @@ def write_html(envelope, images, out_dir):
         parts.append(f'<figure><img alt="{e(name)}" src="data:image/png;base64,{data}">'
                      f"<figcaption>{e(caption)}</figcaption></figure>")
     parts.append("<h2>Cells</h2><table><tr><th>cell</th><th>settings</th><th>outcome</th><th>reason</th>"
-                 "<th>distance m</th><th>worst slip mm</th><th>GRFs inside %</th><th>max CoM error mm</th>"
+                 "<th>distance m</th><th>worst slip mm</th><th>slip from touch-down mm</th><th>start-up slide mm</th>"
+                 "<th>actual forces in the controller's cone %</th><th>max |f_t|/f_n</th><th>max CoM error mm</th>"
                  "<th>wall s</th><th>warnings</th></tr>")
     for c in cells:
         figures = c["figures"]
@@ -146,13 +149,36 @@ def write_html(envelope, images, out_dir):
             f"<tr><td>{e(c['cell'])}</td><td><code>{e(' '.join(c['assignments']))}</code></td>"
             f'<td style="background:{COLOURS[c["outcome"]]}">{e(c["outcome"])}</td><td>{e(c["reason"])}</td>'
             f'<td class="n">{fmt(c["distance_m"])}</td><td class="n">{fmt(c["worst_slip_m"], 1e3, 2)}</td>'
-            f'<td class="n">{fmt(figures.get("grf_inside_percent"), 1.0, 2)}</td>'
+            f'<td class="n">{fmt(figures.get("max_stance_slip_from_touchdown_m"), 1e3, 2)}</td>'
+            f'<td class="n">{fmt(figures.get("settle_slip_m"), 1e3, 2)}</td>'
+            f'<td class="n">{fmt(figures.get("actual_grf_in_controller_cone_percent"), 1.0, 1)}</td>'
+            f'<td class="n">{fmt(figures.get("max_actual_friction_ratio"), 1.0, 3)}</td>'
             f'<td class="n">{fmt(figures.get("max_com_error_m"), 1e3, 1)}</td>'
             f'<td class="n">{fmt(c["wall_time_s"], 1.0, 1)}</td><td>{e("; ".join(c["warnings"]))}</td></tr>')
     parts.append("</table><p>Every figure of every cell: envelope.csv and envelope.json beside this page; "
                  "each cell's logs and scenario.json: cells/&lt;cell&gt;/.</p></body></html>")
     with open(os.path.join(out_dir, "envelope.html"), "w", encoding="utf-8") as f:
         f.write("\n".join(parts) + "\n")
+
+
+def write_markdown(envelope, out_dir):
+    """envelope.md: one row per cell, for the project's docs (docs/envelope.md quotes it)."""
+    rows = ["| cell | settings | outcome | reason | distance m | stance slip mm | slip from touch-down mm | "
+            "start-up slide mm | actual forces in μ_c cone % | max \\|f_t\\|/f_n | wall s |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in envelope["cells"]:
+        f = c["figures"]
+        reason = c["reason"] if c["outcome"] != "walked" else ""
+        rows.append("| " + " | ".join([
+            c["cell"], "`" + " ".join(c["assignments"]) + "`", c["outcome"], reason.replace("|", "/"),
+            fmt(c["distance_m"]), fmt(c["worst_slip_m"], 1e3, 2), fmt(f.get("max_stance_slip_from_touchdown_m"), 1e3, 2),
+            fmt(f.get("settle_slip_m"), 1e3, 2), fmt(f.get("actual_grf_in_controller_cone_percent"), 1.0, 1),
+            fmt(f.get("max_actual_friction_ratio"), 1.0, 3), fmt(c["wall_time_s"], 1.0, 1)]) + " |")
+    counts = {o: sum(1 for c in envelope["cells"] if c["outcome"] == o) for o in OUTCOMES}
+    summary = ", ".join(f"{counts[o]} {o}" for o in OUTCOMES if counts[o])
+    with open(os.path.join(out_dir, "envelope.md"), "w", encoding="utf-8") as out:
+        out.write(f"Sweep `{envelope['sweep']}` ({envelope['file']}): {summary} of "
+                  f"{len(envelope['cells']) + len(envelope['not_run'])} cells.\n\n" + "\n".join(rows) + "\n")
 
 
 def main():
@@ -179,6 +205,7 @@ def main():
     for rows_axis, columns_axis in itertools.combinations(axes, 2):
         images.append(heat_map(envelope, grid, rows_axis, columns_axis, args.dir))
     write_html(envelope, images, args.dir)
+    write_markdown(envelope, args.dir)
 
 
 if __name__ == "__main__":

@@ -65,6 +65,11 @@ def main():
     for cell in cells:
         if cell not in page:
             failures.append(f"envelope.html has no row for {cell}")
+    with open(os.path.join(args.dir, "envelope.md"), encoding="utf-8") as f:
+        table = f.read()
+    for cell in cells:
+        if f"| {cell} |" not in table:
+            failures.append(f"envelope.md has no row for {cell}")
     for failure in failures:
         print("FAIL:", failure)
     if failures:
