@@ -3,7 +3,11 @@
 # description or estimated from the footholds). No middleware here.
 groove_add_component(planning
   SOURCES
+    src/crawl_config.cpp
     src/crawl_planner.cpp
+    src/foothold_model.cpp
+    src/gait_sequencer.cpp
+    src/mode_machine.cpp
     src/plane_estimate.cpp
     src/robot_kinematics.cpp
     src/support_triangle.cpp

@@ -20,6 +20,17 @@
 // Everything in world coordinates; foot positions are foot-sphere centres (the controller tracks
 // the foot frame origin). Time is tick / rate_hz.
 //
+// In parts, each with its own header and tests; CrawlPlanner is the facade that ties them together
+// and owns the CoM/trunk motion (one minimum-jerk pose segment at a time) and the force handover:
+//   mode_machine.hpp    ModeMachine: the modes below and their sub-states (one enum, ModeState),
+//                       the command table, halts with their reasons and landings; StanceWatch
+//                       (the safe stop), ScenarioDistance (the scenario's one stop)
+//   gait_sequencer.hpp  GaitSequencer: the gait frame, the leg order, shift / swing / recentre
+//                       (one enum, GaitPhase), lift-off, touch-down, the foot in the air
+//   foothold_model.hpp  FootholdModel: footholds, normals, targets, the known terrain or the
+//                       per-side plane estimates
+//   crawl_config.hpp    CrawlConfig and its validation
+//
 // Mode machine (PlannerMode, groove/types/state.hpp). Commands set a goal; transitions happen at
 // tick boundaries inside step():
 //
@@ -102,6 +113,10 @@
 
 #include "groove/model/joint_map.hpp"
 #include "groove/model/model.hpp"
+#include "groove/planning/crawl_config.hpp"
+#include "groove/planning/foothold_model.hpp"
+#include "groove/planning/gait_sequencer.hpp"
+#include "groove/planning/mode_machine.hpp"
 #include "groove/planning/plane_estimate.hpp"
 #include "groove/planning/robot_kinematics.hpp"
 #include "groove/planning/swing_trajectory.hpp"
@@ -113,76 +128,11 @@
 
 namespace groove::planning {
 
-enum class ContactSource : std::uint8_t {
-  kProbability = 0,  // BaseState::contact_probability ≥ contact_probability_threshold
-  kJointTorque = 1,  // estimated force along the target normal ≥ contact_force_threshold_N
-};
-
-struct CrawlConfig {
-  double rate_hz = 1000.0;                 // step() calls per second (> 0)
-  // Gait
-  double max_step_length_m = 0.25;         // bound on |step| per cycle (> 0)
-  double max_yaw_rate_rad_s = 0.2;         // bound on |yaw rate| (≥ 0)
-  double step_height_m = 0.10;             // swing clearance along the normal (> 0)
-  double swing_duration_s = 1.0;           // (> 0)
-  double shift_duration_s = 1.0;           // CoM shift before each swing (> 0)
-  double stability_margin_m = 0.12;        // CoM projection to every support-triangle edge (≥ 0)
-  double foot_offset_x_m = 0.3674;         // nominal foothold, gait frame: (±x, ±y) (> 0)
-  double foot_offset_y_m = 0.3233;         //   HyQ's standing pose, FACTS.md §5.1
-  // Height: CoM above the mean foot-centre height, along gravity. 0 keeps the height the robot
-  // has when the stand-up starts. 0.528 = HyQ's standing pose (FACTS.md §5.1: CoM 0.5496 m above
-  // the ground with the 0.02175 m foot spheres touching it).
-  double com_height_m = 0.528;
-  double sit_com_height_m = 0.30;          // where sit-down ends, or as low as the legs reach (> 0, < standing height)
-  double stand_up_duration_s = 2.0;        // (> 0)
-  double sit_down_duration_s = 2.0;        // (> 0)
-  bool follow_slope = false;               // false: trunk level (the paper); true: parallel to the
-                                           // plane of the four footholds
-  // Touch-down
-  ContactSource contact_source = ContactSource::kProbability;
-  double contact_probability_threshold = 0.5;  // (0, 1]
-  double contact_force_threshold_N = 20.0;     // (> 0)
-  double early_contact_fraction = 0.5;         // contacts before this fraction of the swing are ignored, [0, 1)
-  double search_depth_m = 0.08;                // (≥ 0)
-  double search_speed_m_s = 0.15;              // peak speed of the search (> 0)
-  // Force handover
-  double unload_duration_s = 0.25;             // before a lift-off, within the shift [0, shift_duration_s]
-  double load_duration_s = 0.25;               // after a touch-down (≥ 0)
-  // Safe stop while crawling (see Faults above)
-  double max_orientation_error_rad = 0.035;    // (> 0)
-  double max_slip_duration_s = 0.15;           // (> 0)
-  double landing_duration_s = 0.25;            // the swing foot's way down on such a halt (> 0)
-  // Terrain
-  double mu = 0.5;                         // the controller's friction coefficient, (0, 2]
-  int plane_window = 10;                   // footholds per side in the plane estimate, [3, 16]
-  double plane_min_spread_m = 0.005;       // spread below which footholds do not span a direction (> 0)
-  double lateral_probe_m = 0.05;           // foothold offset up/down a side's plane when estimating (≥ 0)
-  double plane_sample_spacing_m = 0.01;    // a stance foot that moved this far adds a sample (> 0)
-  double plane_sample_settle_s = 0.01;     // stand-up: the loaded feet start the planes after this [0, stand-up)
-  double prior_force_threshold_N = 50.0;   // a side's force direction is a prior above this (> 0)
-  // Scenario
-  double stop_after_distance_m = 0.0;      // stop once the CoM is this far from the crawl's start (0: never)
-};
-
 enum class PlannerStatus : std::uint8_t {
   kOk = 0,
   kWaiting = 1,  // kIdle: no usable base state or no stand/crawl command yet
   kHalted = 2,   // see halt_reason()
 };
-
-enum class CommandStatus : std::uint8_t { kAccepted = 0, kIgnored = 1, kRejected = 2 };
-
-enum class HaltReason : std::uint8_t {
-  kNone = 0,
-  kStateLost = 1,          // base state no longer usable while the robot was controlled
-  kTouchDownNotFound = 2,  // no contact within search_depth_m past the target
-  kSupportTooSmall = 3,    // the next support triangle's inradius is below the margin
-  kTrunkNotHeld = 4,       // base orientation error above max_orientation_error_rad while crawling
-  kStanceFootSliding = 5,  // the estimator reported a sliding stance foot for max_slip_duration_s
-};
-
-const char* to_string(CommandStatus status);
-const char* to_string(HaltReason reason);
 
 // The smallest load_fraction a stance foot is given (at the first tick after a touch-down and
 // the last before a lift-off).
@@ -212,23 +162,20 @@ class CrawlPlanner {
   // One tick. Fills `out` completely. Allocation-free, no exception.
   PlannerStatus step(const BaseState& base, const HalState& hal, std::uint64_t tick, PlannerReference& out);
 
-  PlannerMode mode() const { return mode_; }
-  HaltReason halt_reason() const { return halt_reason_; }
+  PlannerMode mode() const { return modes_.mode(); }
+  HaltReason halt_reason() const { return modes_.halt_reason(); }
   const CrawlConfig& config() const { return config_; }
-  bool has_terrain() const { return terrain_.has_value(); }
+  bool has_terrain() const { return footholds_.has_terrain(); }
   // Plane estimate of the left (LF, LH) or right (RF, RH) side; meaningful without a terrain.
-  const PlaneFit& side_plane(bool left) const { return planes_[left ? 0 : 1].estimate(); }
+  const PlaneFit& side_plane(bool left) const { return footholds_.side_plane(left); }
   // Largest horizontal distance of the CoM reference from where the first crawl started [m]
   // (the sway of the crawl does not count).
-  double distance_travelled() const { return distance_m_; }
+  double distance_travelled() const { return distance_.distance_m(); }
   // Steps completed (touch-downs) since reset().
-  std::uint64_t steps_completed() const { return steps_completed_; }
+  std::uint64_t steps_completed() const { return gait_.steps_completed(); }
   const RobotKinematics& kinematics() const { return kinematics_; }
 
  private:
-  enum class Goal : std::uint8_t { kNone, kStand, kCrawl, kSitDown };
-  enum class Phase : std::uint8_t { kShift, kSwing, kRecentre };
-
   // CoM position and base orientation between two rest states, minimum-jerk in time.
   struct PoseSegment {
     Eigen::Vector3d p0{Eigen::Vector3d::Zero()};
@@ -241,17 +188,14 @@ class CrawlPlanner {
     double end() const { return t0 + duration; }
   };
 
-  // Where the crawl is going: the centre of the nominal stance and its heading.
-  struct GaitFrame {
-    Eigen::Vector2d xy{Eigen::Vector2d::Zero()};  // world x, y [m]
-    double yaw = 0.0;                              // [rad]
-  };
-
+  // Everything but the footholds and terrain planes back to its state after configure().
+  void reset_plan();
+  // Mode entries and the per-tick work of each mode (the transitions are the mode machine's).
   // From the measured robot; puts a foot the robot is not standing on down first.
   void start_stand_up(double t, const BaseState& base);
-  // The stand-up's first part with `leg` in the air: it goes straight down until contact.
-  void start_standup_landing(double t, Leg leg);
-  void advance_standup_landing(double t, const BaseState& base);
+  // The stand-up's first part with `leg` in the air: it goes down its side's normal until contact.
+  void start_putting_foot_down(double t, Leg leg);
+  void advance_putting_foot_down(double t, const BaseState& base);
   void start_sit_down(double t);
   void start_crawl(double t);
   void start_step(double t);
@@ -263,76 +207,25 @@ class CrawlPlanner {
   void watch_stance(double t, const BaseState& base);
   // Halted with the swing foot landing: contact makes it stance, the end of the search holds it.
   void advance_landing(double t, const BaseState& base);
-  // The search part of a swing plan [s].
-  double search_duration_s() const;
-  bool contact(Leg leg, const BaseState& base) const;
-  // The foot carries part of the robot: a contact force of any direction, or contact probability.
-  bool carries_load(Leg leg, const BaseState& base) const;
-  // Plans the swing of `leg` to its target for the gait frame's next pose (pulled back if the
-  // leg cannot follow it from base pose p_WB, q_WB); sets swing_ and swing_target_n_W_.
-  void plan_swing(Leg leg, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB);
-  // The foot centre on the terrain (description or side plane) at horizontal xy; sets the normal.
-  Eigen::Vector3d on_surface(Leg leg, const Eigen::Vector2d& xy, Eigen::Vector3d& n_W) const;
-  void init_normals();
-  // Without a terrain description: stance feet that moved on the terrain sample it.
-  void sample_sliding_feet();
-  void set_side_normals(Leg leg);
   Eigen::Quaterniond trunk_target(double yaw) const;
   double stand_height() const;
-  double mean_foothold_z() const;
   void begin_segment(double t, double duration, const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1);
   void fill(double t, std::uint64_t tick, PlannerReference& out) const;
 
   RobotKinematics kinematics_;
   CrawlConfig config_;
-  std::optional<TerrainMap> terrain_;
+  ModeMachine modes_;
+  StanceWatch stance_watch_;
+  ScenarioDistance distance_;
+  GaitSequencer gait_;
+  FootholdModel footholds_;
 
-  // Mode machine
-  PlannerMode mode_ = PlannerMode::kIdle;
-  HaltReason halt_reason_ = HaltReason::kNone;
-  Goal goal_ = Goal::kNone;
-  OperatorCommand crawl_command_{};
-  bool scenario_done_ = false;
-
-  // Feet
-  FootPositions foothold_W_{};                 // foot centres of the stance feet [m]
-  FootPositions n_W_{};                        // terrain normal under each foothold
-  FootFlags stance_{};
-  std::array<int, kNumLegs> steps_per_leg_{};
-  std::array<SidePlaneEstimator, 2> planes_{};  // left (LF, LH), right (RF, RH)
-  double stand_up_t0_ = 0.0;
-  FootPositions last_sample_W_{};               // each foot's latest plane sample
-  std::array<double, kNumLegs> touch_down_t_{};  // each foot's latest touch-down [s] (load ramp)
-
-  // Motion
+  // Motion and force handover
   PoseSegment segment_;
   double measured_height_m_ = 0.0;  // CoM above the mean foothold when the stand-up started
-  GaitFrame gait_{};                // at the start of the current cycle
-  GaitFrame gait_next_{};           // at its end
-  bool gait_initialised_ = false;
-  int cycle_leg_ = 0;               // position in the crawl order of the leg stepping now or next
-  bool backward_cycle_ = false;     // this cycle steps backwards: kBackwardCrawlOrder
-  Phase phase_ = Phase::kShift;
-  Leg swing_leg_ = Leg::LH;
-  double swing_t0_ = 0.0;           // lift-off time [s]
-  SwingTrajectory swing_;
-  Eigen::Vector3d swing_target_n_W_{Eigen::Vector3d::UnitZ()};
-  bool swing_held_ = false;         // halted mid-swing: the swing foot holds held_swing_p_W_
-  bool landing_ = false;            // halted mid-swing: the swing foot is on its way down
-  bool standup_landing_ = false;    // kStandUp: the swing foot is put down before the rise
+  double stand_up_t0_ = 0.0;        // [s]
   double halt_t_ = 0.0;             // [s]
   std::array<double, kNumLegs> halt_load_fraction_{};  // each foot's load_fraction at the halt
-  std::optional<double> sliding_since_s_;  // start of the estimator's current slip report
-  Eigen::Vector3d held_swing_p_W_{Eigen::Vector3d::Zero()};
-  bool crawl_started_ = false;
-  double distance_m_ = 0.0;
-  Eigen::Vector2d crawl_origin_xy_{Eigen::Vector2d::Zero()};  // CoM reference when the first crawl began
-  std::uint64_t steps_completed_ = 0;
 };
-
-// The crawl order: LH, LF, RH, RF; on a cycle whose step goes backwards (x < 0 in the gait frame)
-// the mirror image, LF, LH, RF, RH: the trailing leg of a side steps first either way.
-inline constexpr std::array<Leg, kNumLegs> kCrawlOrder{Leg::LH, Leg::LF, Leg::RH, Leg::RF};
-inline constexpr std::array<Leg, kNumLegs> kBackwardCrawlOrder{Leg::LF, Leg::LH, Leg::RF, Leg::RH};
 
 }  // namespace groove::planning
