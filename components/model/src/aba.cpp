@@ -1,5 +1,6 @@
 #include "groove/model/aba.hpp"
 
+#include "groove/types/check.hpp"
 #include "joint_motion.hpp"
 
 namespace groove::model {
@@ -93,6 +94,9 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* v
 const Eigen::VectorXd& aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& v,
                            const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(tau.size(), model.nv());
   aba_passes<false>(model, data, q.data(), v.data(), tau.data(), nullptr);
   return data.ddq;
 }
@@ -100,6 +104,10 @@ const Eigen::VectorXd& aba(const Model& model, Data& data, const Eigen::Ref<cons
 const Eigen::VectorXd& aba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& v,
                            const Eigen::Ref<const Eigen::VectorXd>& tau, std::span<const Force> f_ext_B) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(tau.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(f_ext_B.size(), model.num_bodies());
   aba_passes<true>(model, data, q.data(), v.data(), tau.data(), f_ext_B.data());
   return data.ddq;
 }

@@ -1,5 +1,6 @@
 #include "groove/model/centroidal.hpp"
 
+#include "groove/types/check.hpp"
 #include "joint_motion.hpp"
 
 namespace groove::model {
@@ -34,11 +35,13 @@ void subtree_mass_moments(const Model& model, Data& data, const double* q) {
 
 const Eigen::Vector3d& center_of_mass(const Model& model, Data& data,
                                       const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   subtree_mass_moments(model, data, q.data());
   return data.p_WCom;
 }
 
 const Matrix3Xd& com_jacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   subtree_mass_moments(model, data, q.data());
   const double inv_mass = 1.0 / data.subtree_mass[0];
   const auto& bodies = model.bodies();
@@ -68,6 +71,7 @@ const Matrix3Xd& com_jacobian(const Model& model, Data& data, const Eigen::Ref<c
 
 CompositeInertia composite_inertia(const Model& model, Data& data,
                                    const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   const auto& bodies = model.bodies();
   SpatialInertia total = bodies[0].inertia;
   for (int i = 1; i < model.num_bodies(); ++i) {
@@ -80,6 +84,7 @@ CompositeInertia composite_inertia(const Model& model, Data& data,
 
 const Matrix6Xd& centroidal_momentum_matrix(const Model& model, Data& data,
                                             const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   const auto& bodies = model.bodies();
   const int n = model.num_bodies();
   data.Y_W[0] = bodies[0].inertia;

@@ -1,5 +1,6 @@
 #include "groove/model/crba.hpp"
 
+#include "groove/types/check.hpp"
 #include "joint_motion.hpp"
 
 namespace groove::model {
@@ -11,6 +12,7 @@ using detail::joint_placement;
 // joint's column is carried up its chain of ancestors as a force. In the LOCAL base convention
 // M does not depend on the base pose, so the free-flyer needs no placement.
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   const auto& bodies = model.bodies();
   const int n = model.num_bodies();
   for (int i = 1; i < n; ++i) {

@@ -1,5 +1,6 @@
 #include "groove/model/kinematics.hpp"
 
+#include "groove/types/check.hpp"
 #include "joint_motion.hpp"
 
 namespace groove::model {
@@ -9,11 +10,14 @@ using detail::joint_motion;
 using detail::update_placement;
 
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   for (int i = 1; i < model.num_bodies(); ++i) update_placement(model, i, q.data(), data.X_PB, data.X_WB);
 }
 
 void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& v) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
   const auto& bodies = model.bodies();
   for (int i = 1; i < model.num_bodies(); ++i) {
     const Body& body = bodies[i];
@@ -27,11 +31,13 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<const E
 }
 
 Transform frame_pose(const Model& model, const Data& data, int frame) {
+  GROOVE_CHECK_ARGUMENT(frame >= 0 && frame < static_cast<int>(model.frames().size()), "frame id");
   const Frame& f = model.frames()[frame];
   return data.X_WB[f.body] * f.X_BF;
 }
 
 Motion frame_velocity(const Model& model, const Data& data, int frame, ReferenceFrame reference) {
+  GROOVE_CHECK_ARGUMENT(frame >= 0 && frame < static_cast<int>(model.frames().size()), "frame id");
   const Frame& f = model.frames()[frame];
   const Motion& v_B = data.v_B[f.body];
   // Twist at the frame origin, in body axes.
@@ -43,6 +49,7 @@ Motion frame_velocity(const Model& model, const Data& data, int frame, Reference
 
 const Matrix6Xd& compute_joint_jacobians(const Model& model, Data& data,
                                          const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   const auto& bodies = model.bodies();
   for (int i = 1; i < model.num_bodies(); ++i) {
     const Body& body = bodies[i];
@@ -95,6 +102,8 @@ void for_each_supporting_column(const Model& model, const Data& data, int body,
 
 void frame_jacobian(const Model& model, const Data& data, int frame, ReferenceFrame reference,
                     Eigen::Ref<Matrix6Xd> J) {
+  GROOVE_CHECK_ARGUMENT(frame >= 0 && frame < static_cast<int>(model.frames().size()), "frame id");
+  GROOVE_CHECK_ARGUMENT_SIZE(J.cols(), model.nv());
   const Frame& f = model.frames()[frame];
   const Transform X_WF = data.X_WB[f.body] * f.X_BF;
   J.setZero();
@@ -114,6 +123,8 @@ void frame_jacobian(const Model& model, const Data& data, int frame, ReferenceFr
 
 void point_jacobian(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_W,
                     Eigen::Ref<Matrix3Xd> J_W) {
+  GROOVE_CHECK_ARGUMENT(body >= 0 && body < model.num_bodies(), "body id");
+  GROOVE_CHECK_ARGUMENT_SIZE(J_W.cols(), model.nv());
   J_W.setZero();
   for_each_supporting_column(model, data, body, p_W,
                              [&](int k, const Eigen::Vector3d& lin, const Eigen::Vector3d&) {
@@ -123,6 +134,8 @@ void point_jacobian(const Model& model, const Data& data, int body, const Eigen:
 
 void add_point_force(const Model& model, const Data& data, int body, const Eigen::Vector3d& p_W,
                      const Eigen::Vector3d& f_W, Eigen::Ref<Eigen::VectorXd> tau) {
+  GROOVE_CHECK_ARGUMENT(body >= 0 && body < model.num_bodies(), "body id");
+  GROOVE_CHECK_ARGUMENT_SIZE(tau.size(), model.nv());
   for_each_supporting_column(model, data, body, p_W,
                              [&](int k, const Eigen::Vector3d& lin, const Eigen::Vector3d&) {
                                tau[k] += lin.dot(f_W);

@@ -1,5 +1,6 @@
 #include "groove/model/rnea.hpp"
 
+#include "groove/types/check.hpp"
 #include "joint_motion.hpp"
 
 namespace groove::model {
@@ -74,6 +75,9 @@ void rnea_passes(const Model& model, Data& data, const double* q, const double* 
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& v,
                             const Eigen::Ref<const Eigen::VectorXd>& a) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(a.size(), model.nv());
   rnea_passes<true, true, false>(model, data, q.data(), v.data(), a.data(), nullptr, data.tau);
   return data.tau;
 }
@@ -81,12 +85,17 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<con
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& v,
                             const Eigen::Ref<const Eigen::VectorXd>& a, std::span<const Force> f_ext_B) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(a.size(), model.nv());
+  GROOVE_CHECK_ARGUMENT_SIZE(f_ext_B.size(), model.num_bodies());
   rnea_passes<true, true, true>(model, data, q.data(), v.data(), a.data(), f_ext_B.data(), data.tau);
   return data.tau;
 }
 
 const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
                                            const Eigen::Ref<const Eigen::VectorXd>& q) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
   rnea_passes<false, false, false>(model, data, q.data(), nullptr, nullptr, nullptr, data.g);
   return data.g;
 }
@@ -94,6 +103,8 @@ const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
 const Eigen::VectorXd& nonlinear_effects(const Model& model, Data& data,
                                          const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& v) {
+  GROOVE_CHECK_ARGUMENT_SIZE(q.size(), model.nq());
+  GROOVE_CHECK_ARGUMENT_SIZE(v.size(), model.nv());
   rnea_passes<true, false, false>(model, data, q.data(), v.data(), nullptr, nullptr, data.nle);
   return data.nle;
 }

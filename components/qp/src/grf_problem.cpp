@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "groove/types/check.hpp"
+
 namespace groove::qp {
 namespace {
 
@@ -80,7 +82,12 @@ Vector6d achieved_wrench(const GrfProblem& problem, const FootForces& f_W) {
 void to_dense(const GrfProblem& problem, GrfDenseProblem& out) {
   int num_rows = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (problem.stance[leg]) num_rows += problem.feet[leg].num_rows;
+    if (!problem.stance[leg]) continue;
+    // Rows past kMaxRowsPerFoot would be read beyond GrfFoot::rows (GrfQp reports kIllPosed for
+    // them; this copy has no status to report).
+    GROOVE_CHECK_ARGUMENT(problem.feet[leg].num_rows >= 0 && problem.feet[leg].num_rows <= kMaxRowsPerFoot,
+                          "GrfFoot::num_rows within [0, kMaxRowsPerFoot]");
+    num_rows += problem.feet[leg].num_rows;
   }
   const int n = 3 * num_stance_feet(problem.stance);
   out.resize(n, num_rows);

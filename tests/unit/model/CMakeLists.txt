@@ -6,6 +6,7 @@ groove_add_unit_test(model_test
   SOURCES
     allocation_test.cpp
     cli_test.cpp
+    debug_check_test.cpp
     hyq_test.cpp
     mass_edit_test.cpp
     oracle_test.cpp

@@ -3,6 +3,7 @@
 # reader, and every shared benchmark instance.
 groove_add_unit_test(qp_test
   SOURCES
+    debug_check_test.cpp
     dense_qp_test.cpp
     grf_problem_test.cpp
     grf_qp_test.cpp
