@@ -3,4 +3,5 @@
 # readiness.
 groove_add_component(launch
   SOURCES src/launch_description.cpp src/supervisor.cpp src/sweep.cpp src/sweep_result.cpp
-  DEPS groove::runtime yaml-cpp)
+  DEPS groove::runtime yaml-cpp
+  PRIVATE_DEPS groove::config)

@@ -20,4 +20,4 @@ groove_add_component(model
     src/rnea.cpp
     src/urdf.cpp
   DEPS Eigen3::Eigen groove::types
-  PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp)
+  PRIVATE_DEPS groove::config urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp)

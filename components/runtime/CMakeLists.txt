@@ -8,6 +8,7 @@ groove_add_component(runtime
     src/hal_conversions.cpp src/control_conversions.cpp src/estimation_conversions.cpp
     src/planning_conversions.cpp src/operator_conversions.cpp src/system_conversions.cpp
     src/sim_conversions.cpp src/hal_rate_check.cpp
-  DEPS groove::msgs groove::types Eigen3::Eigen yaml-cpp)
+  DEPS groove::msgs groove::types Eigen3::Eigen yaml-cpp
+  PRIVATE_DEPS groove::config)
 target_compile_definitions(groove_runtime PRIVATE
   GROOVE_DEFAULT_DDS_PROFILES_FILE="${GROOVE_SOURCE_ROOT}/deploy/dds/localhost.xml")

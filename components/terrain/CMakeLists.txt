@@ -5,4 +5,4 @@
 groove_add_component(terrain
   SOURCES src/terrain.cpp src/terrain_yaml.cpp
   DEPS Eigen3::Eigen
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS groove::config yaml-cpp)

@@ -14,5 +14,5 @@ groove_add_component(sim
     src/robot_plant.cpp
     src/sim_driver.cpp
   DEPS groove::types groove::model groove::driver groove::terrain Eigen3::Eigen
-  PRIVATE_DEPS yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  PRIVATE_DEPS groove::config yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                SUNDIALS::sunlinsoldense)

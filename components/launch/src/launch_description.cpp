@@ -3,29 +3,20 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <system_error>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "groove/runtime/parameters.hpp"
-#include "yaml_reader.hpp"
+#include "launch_files.hpp"
 
 namespace groove::launch {
 namespace detail {
 
 namespace fs = std::filesystem;
 
-YAML::Node load_yaml(const std::string& yaml_text, const std::string& source) {
-  try {
-    return YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw LaunchError(source + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
-                      ": YAML syntax error: " + error.msg);
-  }
-}
+void raise_launch_error(const std::string& message) { throw LaunchError(message); }
 
 // A path the system cannot even check (too long, a file where a folder should be) is a file that
 // does not exist for a launch file (found by the launch fuzzer).
@@ -39,14 +30,6 @@ std::string resolve_path(const std::string& directory, const std::string& path) 
   return (p.is_absolute() ? p : fs::path(directory) / p).lexically_normal().string();
 }
 
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream file(path);
-  if (!file) throw LaunchError(path + ": cannot open " + what);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
 bool valid_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
@@ -58,64 +41,69 @@ bool valid_name(const std::string& name) {
 namespace {
 
 namespace fs = std::filesystem;
+using config::value_text;
+using config::YamlReader;
 using detail::file_exists;
-using detail::Reader;
 using detail::resolve_path;
 using detail::valid_name;
 
-ProcessSpec parse_process(const Reader& reader, const YAML::Node& node, const std::string& key,
+// ready_timeout_s, stop_grace_s: seconds, up to 11.6 days.
+const config::Interval kSeconds{0.0, 1e6, true, false};
+
+ProcessSpec parse_process(const YamlReader& reader, const YAML::Node& node, const std::string& key,
                           const std::string& directory) {
   reader.only_keys(node, key, {"name", "executable", "arguments", "config", "host", "required", "ready",
                                "ready_timeout_s", "ends_launch", "environment", "realtime_priority"});
   ProcessSpec spec;
-  if (!node["name"]) reader.fail(key + ".name", "missing (required)");
-  spec.name = reader.string(node["name"], key + ".name");
-  if (!valid_name(spec.name)) reader.fail(key + ".name", "value '" + spec.name + "' is not a name of [a-z0-9_-]");
+  const YAML::Node name = reader.required(node, key, "name");
+  spec.name = reader.non_empty_string(name, key + ".name");
+  if (!valid_name(spec.name)) reader.fail(name, key + ".name", "value '" + spec.name + "' is not a name of [a-z0-9_-]");
   const std::string at = key + "(" + spec.name + ")";
-  if (!node["executable"]) reader.fail(at + ".executable", "missing (required)");
-  spec.executable = reader.string(node["executable"], at + ".executable");
+  spec.executable = reader.non_empty_string(reader.required(node, at, "executable"), at + ".executable");
   if (node["arguments"]) spec.arguments = reader.strings(node["arguments"], at + ".arguments");
   if (node["config"]) {
-    spec.config_file = resolve_path(directory, reader.string(node["config"], at + ".config"));
-    if (!file_exists(spec.config_file)) reader.fail(at + ".config", "file '" + spec.config_file + "' does not exist");
+    spec.config_file = resolve_path(directory, reader.non_empty_string(node["config"], at + ".config"));
+    if (!file_exists(spec.config_file)) {
+      reader.fail(node["config"], at + ".config", "file '" + spec.config_file + "' does not exist");
+    }
   }
   if (node["host"]) {
-    spec.host = reader.string(node["host"], at + ".host");
-    if (!valid_name(spec.host)) reader.fail(at + ".host", "value '" + spec.host + "' is not a name of [a-z0-9_-]");
+    spec.host = reader.non_empty_string(node["host"], at + ".host");
+    if (!valid_name(spec.host)) reader.fail(node["host"], at + ".host", "value '" + spec.host + "' is not a name of [a-z0-9_-]");
   }
   if (node["required"]) spec.required = reader.boolean(node["required"], at + ".required");
   if (node["ready"]) {
-    const std::string ready = reader.string(node["ready"], at + ".ready");
+    const std::string ready = reader.non_empty_string(node["ready"], at + ".ready");
     if (ready == "heartbeat") {
       spec.ready = ReadyCondition::kHeartbeat;
     } else if (ready == "started") {
       spec.ready = ReadyCondition::kStarted;
     } else {
-      reader.fail(at + ".ready", "value '" + ready + "' is not one of: heartbeat, started");
+      reader.fail(node["ready"], at + ".ready", "value '" + ready + "' is not one of: heartbeat, started");
     }
   }
-  if (node["ready_timeout_s"]) spec.ready_timeout_s = reader.positive(node["ready_timeout_s"], at + ".ready_timeout_s");
+  if (node["ready_timeout_s"]) spec.ready_timeout_s = reader.number(node["ready_timeout_s"], at + ".ready_timeout_s", kSeconds);
   if (node["ends_launch"]) spec.ends_launch = reader.boolean(node["ends_launch"], at + ".ends_launch");
   if (node["realtime_priority"]) {
     spec.realtime_priority = static_cast<int>(reader.integer(node["realtime_priority"], at + ".realtime_priority", 1, 99));
   }
   if (node["environment"]) {
     const YAML::Node environment = node["environment"];
-    if (!environment.IsMap()) reader.fail(at + ".environment", "value '" + Reader::text(environment) + "' is not a map");
+    reader.require_map(environment, at + ".environment");
     for (const auto& entry : environment) {
-      const std::string name = reader.string(entry.first, at + ".environment");
-      spec.environment[name] = reader.string(entry.second, at + ".environment." + name);
+      const std::string variable = reader.non_empty_string(entry.first, at + ".environment");
+      spec.environment[variable] = reader.non_empty_string(entry.second, at + ".environment." + variable);
     }
   }
   return spec;
 }
 
-std::vector<ProcessSpec> parse_processes(const Reader& reader, const YAML::Node& node, const std::string& key,
+std::vector<ProcessSpec> parse_processes(const YamlReader& reader, const YAML::Node& node, const std::string& key,
                                          const std::string& directory) {
-  if (!node.IsSequence() || node.size() == 0) reader.fail(key, "value '" + Reader::text(node) + "' is not a non-empty list");
+  if (!node.IsSequence() || node.size() == 0) reader.fail(node, key, "value '" + value_text(node) + "' is not a non-empty list");
   std::vector<ProcessSpec> processes;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    processes.push_back(parse_process(reader, node[i], key + "[" + std::to_string(i) + "]", directory));
+    processes.push_back(parse_process(reader, node[i], YamlReader::item(key, i), directory));
   }
   return processes;
 }
@@ -133,35 +121,34 @@ std::vector<std::string> LaunchDescription::hosts() const {
 }
 
 LaunchDescription load_launch_file(const std::string& path) {
-  const std::string text = detail::read_text_file(path, "launch file");
+  const std::string text = config::read_text_file(path, "launch file", &detail::raise_launch_error);
   return parse_launch_text(text, path, fs::absolute(path).parent_path().string());
 }
 
 LaunchDescription parse_launch_text(const std::string& yaml_text, const std::string& source,
                                     const std::string& directory) {
-  const YAML::Node root = detail::load_yaml(yaml_text, source);
-  const Reader reader(source);
+  const YAML::Node root = config::parse_yaml(yaml_text, source, &detail::raise_launch_error);
+  const YamlReader reader = detail::reader(source);
   reader.only_keys(root, "", {"launch", "processes", "after"});
   LaunchDescription description;
   description.source = source;
   description.directory = directory;
 
-  const YAML::Node launch = root["launch"];
-  if (!launch) reader.fail("launch", "missing (required)");
+  const YAML::Node launch = reader.required(root, "", "launch");
   reader.only_keys(launch, "launch", {"name", "dds_profile", "dds_profiles_file", "stop_grace_s"});
-  if (!launch["name"]) reader.fail("launch.name", "missing (required)");
-  description.name = reader.string(launch["name"], "launch.name");
-  if (launch["dds_profile"]) description.dds_profile = reader.string(launch["dds_profile"], "launch.dds_profile");
+  description.name = reader.non_empty_string(reader.required(launch, "launch", "name"), "launch.name");
+  if (launch["dds_profile"]) description.dds_profile = reader.non_empty_string(launch["dds_profile"], "launch.dds_profile");
   if (launch["dds_profiles_file"]) {
-    description.dds_profiles_file = resolve_path(directory, reader.string(launch["dds_profiles_file"], "launch.dds_profiles_file"));
+    description.dds_profiles_file =
+        resolve_path(directory, reader.non_empty_string(launch["dds_profiles_file"], "launch.dds_profiles_file"));
     if (!file_exists(description.dds_profiles_file)) {
-      reader.fail("launch.dds_profiles_file", "file '" + description.dds_profiles_file + "' does not exist");
+      reader.fail(launch["dds_profiles_file"], "launch.dds_profiles_file",
+                  "file '" + description.dds_profiles_file + "' does not exist");
     }
   }
-  if (launch["stop_grace_s"]) description.stop_grace_s = reader.positive(launch["stop_grace_s"], "launch.stop_grace_s");
+  if (launch["stop_grace_s"]) description.stop_grace_s = reader.number(launch["stop_grace_s"], "launch.stop_grace_s", kSeconds);
 
-  if (!root["processes"]) reader.fail("processes", "missing (required)");
-  description.processes = parse_processes(reader, root["processes"], "processes", directory);
+  description.processes = parse_processes(reader, reader.required(root, "", "processes"), "processes", directory);
   if (root["after"]) description.after = parse_processes(reader, root["after"], "after", directory);
 
   std::set<std::string> names;

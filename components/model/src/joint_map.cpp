@@ -5,40 +5,29 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "groove/config/yaml_reader.hpp"
+
 namespace groove::model {
 
 JointMapSpec load_joint_map(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": file: cannot be read");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": YAML line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  auto require = [&](const YAML::Node& node, const std::string& key) {
-    if (!node.IsMap() || !node[key]) throw std::runtime_error(path + ": " + key + ": missing");
-    return node[key];
-  };
+  const YAML::Node root = config::parse_yaml(config::read_text_file(path, "joint map"), path);
+  const config::YamlReader r(path);
+  r.only_keys(root, "", {"robot", "legs"});
   JointMapSpec spec;
-  spec.robot = require(root, "robot").as<std::string>();
-  const YAML::Node legs = require(root, "legs");
+  spec.robot = r.non_empty_string(r.required(root, "", "robot"), "robot");
+  const YAML::Node legs = r.required(root, "", "legs");
+  r.only_keys(legs, "legs", {kLegNames[0], kLegNames[1], kLegNames[2], kLegNames[3]});
   for (Leg leg : kLegs) {
     const std::string leg_name(kLegNames[index(leg)]);
-    const YAML::Node entry = require(legs, leg_name);
+    const std::string key = "legs." + leg_name;
+    const YAML::Node entry = r.required(legs, "legs", leg_name);
+    r.only_keys(entry, key, {kLegJointNames[0], kLegJointNames[1], kLegJointNames[2], "foot"});
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const std::string key(kLegJointNames[j]);
-      const YAML::Node name = entry[key];
-      if (!name || !name.IsScalar()) {
-        throw std::runtime_error(path + ": legs." + leg_name + "." + key + ": missing joint name");
-      }
-      spec.joints[joint_index(leg, static_cast<LegJoint>(j))] = name.as<std::string>();
+      const std::string joint(kLegJointNames[j]);
+      spec.joints[joint_index(leg, static_cast<LegJoint>(j))] =
+          r.non_empty_string(r.required(entry, key, joint), key + "." + joint);
     }
-    const YAML::Node foot = entry["foot"];
-    if (!foot || !foot.IsScalar()) {
-      throw std::runtime_error(path + ": legs." + leg_name + ".foot: missing frame name");
-    }
-    spec.feet[index(leg)] = foot.as<std::string>();
+    spec.feet[index(leg)] = r.non_empty_string(r.required(entry, key, "foot"), key + ".foot");
   }
   return spec;
 }

@@ -1,19 +1,23 @@
 #include "groove/runtime/parameters.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include <yaml-cpp/eventhandler.h>
 
+#include "groove/config/yaml_reader.hpp"
+
 namespace groove::runtime {
 namespace {
+
+[[noreturn]] void raise_parameter_error(const std::string& message) { throw ParameterError(message); }
+
+// The reader of a parameter file. Without lines: a value may come from an override, not the file.
+config::YamlReader reader_of(const std::string& source) {
+  return config::YamlReader(source, &raise_parameter_error, config::YamlReader::Lines::kNone);
+}
 
 std::vector<std::string> split_key(std::string_view key) {
   std::vector<std::string> parts;
@@ -26,13 +30,6 @@ std::vector<std::string> split_key(std::string_view key) {
     start = dot + 1;
   }
   return parts;
-}
-
-std::string scalar_text(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
 }
 
 // require_all_used() walks every leaf, and an alias of a map is walked once per reference: n
@@ -73,7 +70,7 @@ void collect_leaves(const YAML::Node& node, const std::string& prefix, std::vect
     for (const auto& entry : node) {
       // A key that is not a string (`? [a, b]`) keeps its YAML text, so that require_all_used()
       // reports it as an unknown key instead of letting yaml-cpp's conversion error escape.
-      const std::string name = scalar_text(entry.first);
+      const std::string name = config::value_text(entry.first);
       collect_leaves(entry.second, prefix.empty() ? name : prefix + "." + name, out);
     }
   } else {
@@ -86,23 +83,13 @@ void collect_leaves(const YAML::Node& node, const std::string& prefix, std::vect
 Parameters::Parameters(YAML::Node root, std::string source) : root_(std::move(root)), source_(std::move(source)) {}
 
 Parameters Parameters::load(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ParameterError(path + ": cannot open parameter file: " + std::strerror(errno));
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse(text.str(), path);
+  return parse(config::read_text_file(path, "parameter file", &raise_parameter_error), path);
 }
 
 Parameters Parameters::parse(std::string_view yaml_text, std::string source) {
-  YAML::Node root;
-  std::optional<YAML::Mark> map_alias;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-    map_alias = MapAliasFinder::find(std::string(yaml_text));
-  } catch (const YAML::ParserException& error) {
-    throw ParameterError(source + ":" + std::to_string(error.mark.line + 1) + ":" +
-                         std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
-  }
+  YAML::Node root = config::parse_yaml(yaml_text, source, &raise_parameter_error);
+  // The text parsed: the event parser that finds map aliases meets no syntax error.
+  const std::optional<YAML::Mark> map_alias = MapAliasFinder::find(std::string(yaml_text));
   if (map_alias) {
     throw ParameterError(source + ":" + std::to_string(map_alias->line + 1) + ":" +
                          std::to_string(map_alias->column + 1) + ": an alias of a map is not supported");
@@ -157,28 +144,15 @@ YAML::Node Parameters::require(std::string_view key) const {
 }
 
 void Parameters::fail(std::string_view key, const std::string& problem) const {
-  throw ParameterError(source_ + ": key '" + std::string(key) + "': " + problem);
+  reader_of(source_).fail(std::string(key), problem);
 }
 
 void Parameters::mark_used(std::string_view key, const YAML::Node& node) const {
-  used_.insert_or_assign(std::string(key), scalar_text(node));
+  used_.insert_or_assign(std::string(key), config::value_text(node));
 }
 
 double Parameters::to_double(std::string_view key, const YAML::Node& node, Range range) const {
-  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not a number");
-  const std::string& text = node.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
-    fail(key, "value '" + text + "' is not a finite number");
-  }
-  if (value < range.min || value > range.max) {
-    std::ostringstream problem;
-    problem << "value " << text << " is outside [" << range.min << ", " << range.max << "]";
-    fail(key, problem.str());
-  }
-  return value;
+  return reader_of(source_).number(node, std::string(key), {range.min, range.max});
 }
 
 double Parameters::get_double(std::string_view key, Range range) const {
@@ -198,17 +172,7 @@ double Parameters::get_double(std::string_view key, double fallback, Range range
 
 std::int64_t Parameters::get_int(std::string_view key, std::int64_t min, std::int64_t max) const {
   const YAML::Node node = require(key);
-  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not an integer");
-  const std::string& text = node.Scalar();
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-    fail(key, "value '" + text + "' is not an integer");
-  }
-  if (value < min || value > max) {
-    fail(key, "value " + text + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
+  const std::int64_t value = reader_of(source_).integer(node, std::string(key), min, max);
   mark_used(key, node);
   return value;
 }
@@ -224,13 +188,7 @@ std::int64_t Parameters::get_int(std::string_view key, std::int64_t fallback, st
 
 bool Parameters::get_bool(std::string_view key) const {
   const YAML::Node node = require(key);
-  const std::string text = node.IsScalar() ? node.Scalar() : scalar_text(node);
-  bool value = false;
-  if (text == "true") {
-    value = true;
-  } else if (text != "false") {
-    fail(key, "value '" + text + "' is not a boolean (true or false)");
-  }
+  const bool value = reader_of(source_).boolean(node, std::string(key));
   mark_used(key, node);
   return value;
 }
@@ -245,9 +203,9 @@ bool Parameters::get_bool(std::string_view key, bool fallback) const {
 
 std::string Parameters::get_string(std::string_view key) const {
   const YAML::Node node = require(key);
-  if (!node.IsScalar()) fail(key, "value '" + scalar_text(node) + "' is not a string");
+  std::string value = reader_of(source_).string(node, std::string(key));
   mark_used(key, node);
-  return node.Scalar();
+  return value;
 }
 
 std::string Parameters::get_string(std::string_view key, std::string fallback) const {
@@ -275,14 +233,7 @@ Eigen::Vector3d Parameters::get_vector3(std::string_view key, Range range) const
 
 std::vector<double> Parameters::get_doubles(std::string_view key, std::size_t size, Range range) const {
   const YAML::Node node = require(key);
-  if (!node.IsSequence() || node.size() != size) {
-    fail(key, "value '" + scalar_text(node) + "' is not a list of " + std::to_string(size) + " numbers");
-  }
-  std::vector<double> values;
-  values.reserve(size);
-  for (std::size_t i = 0; i < size; ++i) {
-    values.push_back(to_double(std::string(key) + "[" + std::to_string(i) + "]", node[i], range));
-  }
+  std::vector<double> values = reader_of(source_).numbers(node, std::string(key), size, {range.min, range.max});
   mark_used(key, node);
   return values;
 }

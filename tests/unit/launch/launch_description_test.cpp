@@ -46,27 +46,27 @@ TEST(LaunchDescription, ParsesProcessesInOrderWithDefaults) {
 }
 
 TEST(LaunchDescription, ErrorsNameKeyAndValue) {
-  EXPECT_EQ(error_of("processes: [{name: a, executable: x}]\n"), "t.yaml: key 'launch': missing (required)");
+  EXPECT_EQ(error_of("processes: [{name: a, executable: x}]\n"), "t.yaml:1: key 'launch': missing (required)");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, requird: true}]\n"),
-            "t.yaml: key 'processes[0].requird': unknown key");
+            "t.yaml:2: key 'processes[0].requird': unknown key");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, required: maybe}]\n"),
-            "t.yaml: key 'processes[0](a).required': value 'maybe' is not a boolean (true or false)");
+            "t.yaml:2: key 'processes[0](a).required': value 'maybe' is not a boolean (true or false)");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, ready: soon}]\n"),
-            "t.yaml: key 'processes[0](a).ready': value 'soon' is not one of: heartbeat, started");
+            "t.yaml:2: key 'processes[0](a).ready': value 'soon' is not one of: heartbeat, started");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x}, {name: a, executable: y}]\n"),
             "t.yaml: key 'processes': process name 'a' used twice");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: Bad Name, executable: x}]\n"),
-            "t.yaml: key 'processes[0].name': value 'Bad Name' is not a name of [a-z0-9_-]");
-  EXPECT_EQ(error_of("launch: {name: n}\nprocesses: []\n"), "t.yaml: key 'processes': value '[]' is not a non-empty list");
+            "t.yaml:2: key 'processes[0].name': value 'Bad Name' is not a name of [a-z0-9_-]");
+  EXPECT_EQ(error_of("launch: {name: n}\nprocesses: []\n"), "t.yaml:2: key 'processes': value '[]' is not a non-empty list");
   EXPECT_THAT(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, config: nothere.yaml}]\n"),
               HasSubstr("file '/tmp/nothere.yaml' does not exist"));
   EXPECT_THAT(error_of("launch: [\n"), HasSubstr("YAML syntax error"));
   EXPECT_EQ(error_of("launch: {name: n, stop_grace_s: -1}\nprocesses: [{name: a, executable: x}]\n"),
-            "t.yaml: key 'launch.stop_grace_s': value '-1' is not a positive number of seconds");
+            "t.yaml:1: key 'launch.stop_grace_s': value -1 is outside (0, 1e+06]");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, realtime_priority: 100}]\n"),
-            "t.yaml: key 'processes[0](a).realtime_priority': value '100' is not an integer in [1, 99]");
+            "t.yaml:2: key 'processes[0](a).realtime_priority': value 100 is outside [1, 99]");
   EXPECT_EQ(error_of("launch: {name: n}\nprocesses: [{name: a, executable: x, realtime_priority: 1.5}]\n"),
-            "t.yaml: key 'processes[0](a).realtime_priority': value '1.5' is not an integer in [1, 99]");
+            "t.yaml:2: key 'processes[0](a).realtime_priority': value '1.5' is not an integer in [1, 99]");
 }
 
 TEST(LaunchDescription, RealtimePriorityDefaultsToTheDefaultScheduler) {

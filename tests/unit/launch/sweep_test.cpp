@@ -63,47 +63,47 @@ TEST(SweepFile, DefaultsToDomains100To199) {
 }
 
 TEST(SweepFile, UnknownKeysAreErrors) {
-  EXPECT_EQ(error_of("  axis: []\n"), "s.yaml: key 'sweep.axis': unknown key");
-  EXPECT_EQ(error_of("  axes: [{key: a, values: [1], step: 2}]\n"), "s.yaml: key 'sweep.axes[0].step': unknown key");
-  EXPECT_EQ(parse_sweep_text_error("other: 1\n"), "s.yaml: key 'other': unknown key");
+  EXPECT_EQ(error_of("  axis: []\n"), "s.yaml:4: key 'sweep.axis': unknown key");
+  EXPECT_EQ(error_of("  axes: [{key: a, values: [1], step: 2}]\n"), "s.yaml:4: key 'sweep.axes[0].step': unknown key");
+  EXPECT_EQ(parse_sweep_text_error("other: 1\n"), "s.yaml:1: key 'other': unknown key");
 }
 
 TEST(SweepFile, EmptyAxisIsAnError) {
   EXPECT_EQ(error_of("  axes: [{key: sim.wall_mu, values: []}]\n"),
-            "s.yaml: key 'sweep.axes[0](sim.wall_mu).values': value '[]' is not a non-empty list (an empty axis has no cell)");
-  EXPECT_EQ(error_of("  axes: [{key: sim.wall_mu}]\n"), "s.yaml: key 'sweep.axes[0](sim.wall_mu).values': missing (required)");
+            "s.yaml:4: key 'sweep.axes[0](sim.wall_mu).values': value '[]' is not a non-empty list (an empty axis has no cell)");
+  EXPECT_EQ(error_of("  axes: [{key: sim.wall_mu}]\n"), "s.yaml:4: key 'sweep.axes[0](sim.wall_mu).values': missing (required)");
 }
 
 TEST(SweepFile, NonScalarValueIsAnError) {
   EXPECT_EQ(error_of("  axes: [{key: a, values: [1, {b: 2}]}]\n"),
-            "s.yaml: key 'sweep.axes[0](a).values[1]': value '{b: 2}' is not a scalar (nor a list of scalars, for a list key)");
+            "s.yaml:4: key 'sweep.axes[0](a).values[1]': value '{b: 2}' is not a scalar (nor a list of scalars, for a list key)");
   EXPECT_EQ(error_of("  axes: [{key: a, values: [[1, [2, 3]]]}]\n"),
-            "s.yaml: key 'sweep.axes[0](a).values[0]': value '[1, [2, 3]]' is not a scalar (nor a list of scalars, for a list key)");
+            "s.yaml:4: key 'sweep.axes[0](a).values[0]': value '[1, [2, 3]]' is not a scalar (nor a list of scalars, for a list key)");
   EXPECT_EQ(error_of("  axes: [{key: a, values: [~]}]\n"),
-            "s.yaml: key 'sweep.axes[0](a).values[0]': value '~' is not a scalar (nor a list of scalars, for a list key)");
-  EXPECT_EQ(error_of("  cases: [[{a: 1}]]\n"), "s.yaml: key 'sweep.cases[0][0]': value '{a: 1}' is not a string");
+            "s.yaml:4: key 'sweep.axes[0](a).values[0]': value '~' is not a scalar (nor a list of scalars, for a list key)");
+  EXPECT_EQ(error_of("  cases: [[{a: 1}]]\n"), "s.yaml:4: key 'sweep.cases[0][0]': value '{a: 1}' is not a string");
 }
 
 TEST(SweepFile, DuplicatesAreErrors) {
   EXPECT_EQ(error_of("  axes: [{key: a, values: [1]}, {key: a, values: [2]}]\n"),
-            "s.yaml: key 'sweep.axes[1].key': value 'a' is an axis already");
+            "s.yaml:4: key 'sweep.axes[1].key': value 'a' is an axis already");
   EXPECT_EQ(error_of("  axes: [{key: a, values: [1, 2, 1]}]\n"),
-            "s.yaml: key 'sweep.axes[0](a).values[2]': value '1' is on this axis already");
+            "s.yaml:4: key 'sweep.axes[0](a).values[2]': value '1' is on this axis already");
   EXPECT_EQ(error_of("  cases: [[\"a=1\", \"a=2\"]]\n"),
-            "s.yaml: key 'sweep.cases[0][1]': value 'a=2' sets a key already set in this list");
+            "s.yaml:4: key 'sweep.cases[0][1]': value 'a=2' sets a key already set in this list");
   EXPECT_EQ(error_of("  set: [\"a=1\"]\n  axes: [{key: a, values: [1]}]\n"),
-            "s.yaml: key 'sweep.set': value 'a=1' sets the axis key 'a'");
+            "s.yaml:4: key 'sweep.set': value 'a=1' sets the axis key 'a'");
 }
 
 TEST(SweepFile, OtherErrorsNameKeyAndValue) {
   EXPECT_EQ(error_of(""), "s.yaml: key 'sweep': has neither axes nor cases: no cell to run");
   EXPECT_EQ(error_of("  set: [\"distance\"]\n  cases: [[\"a=1\"]]\n"),
-            "s.yaml: key 'sweep.set[0]': value 'distance' is not a key=value assignment");
-  EXPECT_EQ(error_of("  cases: [[]]\n"), "s.yaml: key 'sweep.cases[0]': value '[]' is not a non-empty list of key=value");
+            "s.yaml:4: key 'sweep.set[0]': value 'distance' is not a key=value assignment");
+  EXPECT_EQ(error_of("  cases: [[]]\n"), "s.yaml:4: key 'sweep.cases[0]': value '[]' is not a non-empty list of key=value");
   EXPECT_EQ(error_of("  domains: [150]\n  cases: [[\"a=1\"]]\n"),
-            "s.yaml: key 'sweep.domains': value '[150]' is not a [first, last] pair");
+            "s.yaml:4: key 'sweep.domains': value '[150]' is not a [first, last] pair");
   EXPECT_EQ(error_of("  domains: [150, 140]\n  cases: [[\"a=1\"]]\n"),
-            "s.yaml: key 'sweep.domains[1]': value '140' is not an integer in [150, 232]");
+            "s.yaml:4: key 'sweep.domains[1]': value 140 is outside [150, 232]");
   EXPECT_THAT(parse_sweep_text_error("sweep: {name: t, launch: nowhere.yaml, cases: [[\"a=1\"]]}\n"),
               HasSubstr("key 'sweep.launch': file '" + kLaunchDir + "/nowhere.yaml' does not exist"));
   EXPECT_THAT(parse_sweep_text_error("sweep: [\n"), HasSubstr("s.yaml:2:1: YAML syntax error"));

@@ -135,7 +135,7 @@ TEST(SimDriver, DisturbanceScheduleFilesAreValidated) {
                            "bad.yaml");
     FAIL() << "a negative duration must be rejected";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: disturbances[0].duration_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: key 'disturbances[0].duration_s': value -1 is outside (0, inf]"), std::string::npos) << e.what();
   }
   // A link the model lacks is rejected when the driver is built.
   const bridge::LoadedBridge loaded = hyq();

@@ -261,9 +261,18 @@ TEST(TerrainYaml, ErrorsNameFileKeyAndValue) {
       "    wall_height: 0.6\n    left_wall: {angle_deg: 50, mu: 0.7}\n"
       "    right_wall: {angle_deg: 50, mu: 0.7}\n",
       "surfaces[0].bottom_mu", "missing");
-  expect_error("ground: flat\n", "(document).ground", "unknown key");
+  expect_error("ground: flat\n", "key 'ground'", "unknown key");
   expect_error("surfaces: []\n", "surfaces", "non-empty");
   expect_error("surfaces: [ {type: flat, mu: 0.5 }\n", "YAML syntax error", "");
+}
+
+TEST(TerrainYaml, ErrorsHaveTheFormatOfEveryGrooveFile) {
+  try {
+    parse_terrain_yaml("surfaces:\n  - {type: flat, mu: -0.2}\n", "bad.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "bad.yaml:2: key 'surfaces[0].mu': value -0.2 is outside [0, inf]");
+  }
 }
 
 TEST(TerrainYaml, ErrorsGiveTheLine) {

@@ -1,8 +1,8 @@
 #pragma once
 // A sweep (deploy/sweeps/*.yaml, run by groove-sweep): one launch file run over a grid of --set
 // values, the cartesian product of named axes, plus single cases. Parsed and validated up front
-// with the launch file's error format ("FILE: key 'KEY': PROBLEM"), so a bad sweep fails before
-// anything starts. apps/groove-sweep/README.md documents the format; in short:
+// with the error format of every groove file ("FILE[:LINE]: key 'KEY': WHY", groove::config), so a
+// bad sweep fails before anything starts. apps/groove-sweep/README.md documents the format; in short:
 //
 //   sweep:
 //     name: vgroove-terrain               # required, [a-z0-9_-]

@@ -26,7 +26,8 @@ struct JointMapSpec {
   std::array<std::string, kNumLegs> feet;      // foot frame names, LF RF LH RH
 };
 
-// Throws std::runtime_error("<path>: <key>: <problem>").
+// Unknown keys are errors. Throws config::ConfigError (a std::runtime_error) in the format of every
+// groove file, "<path>[:<line>]: key '<key>': <why>" (groove/config/yaml_reader.hpp).
 JointMapSpec load_joint_map(const std::string& path);
 
 class JointMap {

@@ -30,9 +30,10 @@
 //       left_wall:  {angle_deg: 50, mu: 0.7}   # required; the wall on the +y side, (0, 90)
 //       right_wall: {angle_deg: 50, mu: 0.7}   # required
 //
-// Unknown keys are errors (they are usually typos). Every error is a std::runtime_error whose
-// message names the file, the line, the key path (e.g. "surfaces[2].left_wall.angle_deg") and the
-// offending value.
+// Unknown keys are errors (they are usually typos). Every error is a config::ConfigError (a
+// std::runtime_error) in the one format of groove's files (groove/config/yaml_reader.hpp): file,
+// line, key path, value and why, e.g.
+// "bad.yaml:5: key 'surfaces[2].left_wall.angle_deg': value 95 is outside (0, 90)".
 
 #include <string>
 #include <string_view>

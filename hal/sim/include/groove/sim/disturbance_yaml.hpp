@@ -9,9 +9,9 @@
 //       force: [0, 150, 0]        # required, N
 //       torque: [0, 0, 0]         # optional, N m, default zero
 //
-// Unknown keys are errors. Every error is a std::runtime_error naming the file, the line, the key
-// path and the offending value. Whether the link exists is checked by the SimDriver, which has
-// the model.
+// Unknown keys are errors. Every error is a config::ConfigError (a std::runtime_error) naming the
+// file, the line, the key path, the offending value and why (groove/config/yaml_reader.hpp).
+// Whether the link exists is checked by the SimDriver, which has the model.
 
 #include <string>
 #include <string_view>
