@@ -22,6 +22,7 @@
 #include "groove/runtime/conversions.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
+#include "groove/runtime/ports.hpp"
 #include "groove/runtime/pubsub.hpp"
 #include "groove/runtime/reject_counter.hpp"
 #include "groove/runtime/shutdown.hpp"
@@ -175,6 +176,19 @@ int bridge_main(const runtime::CommandLine& command_line) {
     throw std::runtime_error(driver_name + " driver: " + std::string(robot->last_error()));
   }
   const bool simulated = dynamic_cast<const driver::SimulatedDriver*>(robot.get()) != nullptr;
+  if (command_line.has("print-ports")) {
+    // The bridge is the chain's clock: hal/state k+1 follows from the wbc/command of tick k.
+    // system/mode and sim/disturbance are requests, taken whenever they come.
+    const runtime::InputDecl command{runtime::topics::kWbcCommand.name, 1};
+    if (simulated) {
+      runtime::print_ports(stdout, {command},
+                           {runtime::topics::kHalState.name, runtime::topics::kHalStatus.name,
+                            runtime::topics::kGroundTruth.name});
+    } else {
+      runtime::print_ports(stdout, {command}, {runtime::topics::kHalState.name, runtime::topics::kHalStatus.name});
+    }
+    return 0;
+  }
 
   runtime::Participant participant(command_line.dds_options(), "groove-bridge");
   DdsBridgeIo io(participant, period_s, simulated);
@@ -202,6 +216,8 @@ int main(int argc, char** argv) {
         "'lockstep' (default: tick k+1 after the command of tick k) or 'realtime' (wall-clock pacing)"},
        {"rate", groove::runtime::OptionKind::kValue, "HAL rate in Hz (default bridge.rate_hz, 1000)"},
        {"start", groove::runtime::OptionKind::kValue, "initial pose 'resting' or 'standing' (default bridge.start)"},
-       {"duration-s", groove::runtime::OptionKind::kValue, "stop after this much simulated time (0: until SIGINT)"}},
+       {"duration-s", groove::runtime::OptionKind::kValue, "stop after this much simulated time (0: until SIGINT)"},
+       {"print-ports", groove::runtime::OptionKind::kFlag,
+        "print the inputs (topic, lag, kind) and outputs of this process's per-tick chain and exit"}},
       bridge_main);
 }

@@ -9,13 +9,10 @@
 #include "groove/model/urdf.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
-#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
-#include "groove/runtime/reject_counter.hpp"
-#include "groove/runtime/shutdown.hpp"
-#include "groove/runtime/tick_sync.hpp"
+#include "groove/runtime/ticked_node.hpp"
 
 namespace {
 
@@ -63,7 +60,20 @@ ShellConfig load_config(const runtime::Parameters& p) {
   return c;
 }
 
+// The estimator's inputs, one per port of its shell: hal/state of tick k; the stance schedule and
+// terrain normals of tick k−1 (they flow backwards in the chain), answered without after the timeout.
+const std::array<runtime::InputDecl, 2> kInputs{{{runtime::topics::kHalState.name, 0},
+                                                 {runtime::topics::kPlannerReference.name, 1, runtime::InputKind::kLatest}}};
+
+estimation::ContactSchedule schedule_of(const PlannerReference& reference) {
+  return estimation::ContactSchedule{reference.stance, reference.n_W};
+}
+
 int estimator_main(const runtime::CommandLine& command_line) {
+  if (command_line.has("print-ports")) {
+    runtime::print_ports(stdout, {kInputs[0], kInputs[1]}, {runtime::topics::kEstimatorState.name});
+    return 0;
+  }
   const auto parameters = command_line.parameters();
   const ShellConfig config = load_config(parameters);
   GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
@@ -72,89 +82,49 @@ int estimator_main(const runtime::CommandLine& command_line) {
 
   runtime::Participant participant(command_line.dds_options(), "groove-estimator");
   runtime::HeartbeatPublisher heartbeat(participant, "groove-estimator", 1.0 / config.estimator.rate_hz);
-  runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
-  runtime::Subscriber<msg::PlannerReference> reference_reader(participant, runtime::topics::kPlannerReference);
+  runtime::Port<msg::HalState, HalState> hal_port(participant, runtime::topics::kHalState);
+  runtime::Port<msg::PlannerReference, PlannerReference, estimation::ContactSchedule> schedule_port(
+      participant, runtime::topics::kPlannerReference, &schedule_of);
   runtime::Publisher<msg::EstimatorState> state_writer(participant, runtime::topics::kEstimatorState);
+  // The filter integrates at its configured rate: the shell stops it rather than run behind a
+  // bridge at another rate.
+  runtime::TickedNode node({config.input_timeout, config.input_slack_ticks, config.estimator.rate_hz}, kInputs,
+                           heartbeat, hal_port, schedule_port);
 
-  msg::HalState hal_msg;
-  msg::PlannerReference reference_msg;
   msg::EstimatorState state_msg;
-  HalState hal;
-  PlannerReference reference;
-  runtime::RejectCounter hal_rejects("hal/state"), reference_rejects("planner/reference");
-  // Slot 0: hal/state of tick k; slot 1: the stance schedule and terrain normals of tick k−1.
-  runtime::TickSynchronizer<HalState, estimation::ContactSchedule> sync({0, 1}, config.input_timeout, config.input_slack_ticks);
-  // The filter integrates at its configured rate: it stops rather than run behind a bridge at another rate.
-  runtime::HalRateCheck rate_check(config.estimator.rate_hz);
-  std::uint64_t estimated = 0, skipped = 0;
   EstimatorStatus last_status = EstimatorStatus::kNotConverged;
-  heartbeat.set_state(ProcessState::kReady);
-
-  while (!runtime::shutdown_requested()) {
-    // Sleep on the reader that holds the pending tick back (see groove-wbc).
-    const bool schedule_missing = sync.pending() && sync.first_missing(*sync.pending()) == 1;
-    if (schedule_missing) {
-      reference_reader.wait(20ms);
-    } else {
-      hal_reader.wait(20ms);
-    }
-    if (runtime::reset_if_clock_lost(sync, hal_reader)) {
-      estimator.reset();
-      rate_check.reset();
-    }
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
-      rate_check.observe(sample.tick, sample.stamp_ns);
-      return sync.offer<0>(sample.tick, sample);
-    });
-    if (rate_check.status() == runtime::HalRateStatus::kMismatch) break;
-    runtime::drain(reference_reader, reference_msg, reference, reference_rejects,
-                   [&](const PlannerReference& sample) {
-                     return sync.offer<1>(sample.tick, estimation::ContactSchedule{sample.stance, sample.n_W});
-                   });
-    while (const auto pending = sync.pending()) {
-      const std::uint64_t k = *pending;
-      const auto status = sync.poll(k, std::chrono::steady_clock::now());
-      if (status == runtime::SyncStatus::kWaiting) break;
-      if (status == runtime::SyncStatus::kTimedOut && ++skipped % 1000 == 1) {
-        GROOVE_LOG_WARN("tick %llu: no planner schedule of tick %llu within the timeout: estimating without it",
-                        static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
-      }
-      const bool have_schedule = sync.has<1>() && status == runtime::SyncStatus::kReady;
-      const BaseState& state = estimator.step(sync.get<0>(), have_schedule ? &sync.get<1>() : nullptr);
-      if (state.status != last_status) {
-        GROOVE_LOG_INFO("tick %llu: status %s", static_cast<unsigned long long>(k),
-                        state.status == EstimatorStatus::kOk ? "ok"
-                        : state.status == EstimatorStatus::kDegraded ? "degraded (a stance foot slips)"
-                                                                      : "not converged");
-        last_status = state.status;
-      }
-      runtime::to_msg(state, state_msg);
-      state_msg.header().stamp_ns(static_cast<std::uint64_t>(sync.get<0>().stamp_ns));
-      state_writer.publish(state_msg);
-      ++estimated;
-      heartbeat.set_last_tick(k);
-      heartbeat.set_state(state.status == EstimatorStatus::kNotConverged ? ProcessState::kReady
-                          : state.status == EstimatorStatus::kOk          ? ProcessState::kRunning
-                                                                          : ProcessState::kDegraded);
-      // A lost or rejected hal/state leaves a newer sample in the slot: continue after it.
-      sync.answered(sync.tick<0>());
-    }
-  }
-  const bool wrong_rate = rate_check.status() == runtime::HalRateStatus::kMismatch;
-  if (wrong_rate) {
-    heartbeat.set_state(ProcessState::kFault);
-    GROOVE_LOG_ERROR("%s", rate_check.mismatch_message(parameters.source()).c_str());
-  }
+  const bool rate_ok = node.run(
+      [&](std::uint64_t k, const auto& sync, bool complete) {
+        const bool have_schedule = sync.template has<1>() && complete;
+        const BaseState& state = estimator.step(sync.template get<0>(), have_schedule ? &sync.template get<1>() : nullptr);
+        if (state.status != last_status) {
+          GROOVE_LOG_INFO("tick %llu: status %s", static_cast<unsigned long long>(k),
+                          state.status == EstimatorStatus::kOk ? "ok"
+                          : state.status == EstimatorStatus::kDegraded ? "degraded (a stance foot slips)"
+                                                                        : "not converged");
+          last_status = state.status;
+        }
+        runtime::to_msg(state, state_msg);
+        state_msg.header().stamp_ns(static_cast<std::uint64_t>(sync.template get<0>().stamp_ns));
+        state_writer.publish(state_msg);
+        return state.status == EstimatorStatus::kNotConverged ? ProcessState::kReady
+               : state.status == EstimatorStatus::kOk          ? ProcessState::kRunning
+                                                               : ProcessState::kDegraded;
+      },
+      [&] { estimator.reset(); }, parameters.source());
   GROOVE_LOG_INFO("stopping: %llu ticks estimated, %llu without schedule; rejected %llu hal/state, %llu reference",
-                  static_cast<unsigned long long>(estimated), static_cast<unsigned long long>(skipped),
-                  static_cast<unsigned long long>(hal_rejects.count()),
-                  static_cast<unsigned long long>(reference_rejects.count()));
-  return wrong_rate ? 1 : 0;
+                  static_cast<unsigned long long>(node.answered()), static_cast<unsigned long long>(node.incomplete()),
+                  static_cast<unsigned long long>(node.rejected<0>()),
+                  static_cast<unsigned long long>(node.rejected<1>()));
+  return rate_ok ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return groove::runtime::run_main("groove-estimator", argc, argv, "groove-estimator --config FILE [options]", {},
-                                   estimator_main);
+  return groove::runtime::run_main(
+      "groove-estimator", argc, argv, "groove-estimator --config FILE [options]",
+      {{"print-ports", groove::runtime::OptionKind::kFlag,
+        "print the inputs (topic, lag, kind) and outputs of this process's per-tick chain and exit"}},
+      estimator_main);
 }

@@ -7,12 +7,19 @@
 // anything (groove-sweep checks every cell so). A --set on the command line overrides the same
 // key set in the launch file's arguments: it is passed after them, and the last --set wins.
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <map>
 #include <set>
 
+#include "groove/launch/chain.hpp"
 #include "groove/launch/launch_description.hpp"
 #include "groove/launch/supervisor.hpp"
 #include "groove/runtime/command_line.hpp"
@@ -112,6 +119,65 @@ std::optional<std::string> supervise_until(launch::Supervisor& supervisor, const
   return std::nullopt;
 }
 
+// The stdout of `executable arguments...`, its stderr discarded; nullopt when it exits non-zero.
+std::optional<std::string> output_of(const std::string& executable, const std::vector<std::string>& arguments) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  std::vector<std::string> words{executable};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (auto& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (child == 0) {
+    dup2(pipe_fds[1], STDOUT_FILENO);
+    const int null_fd = open("/dev/null", O_WRONLY);
+    if (null_fd >= 0) dup2(null_fd, STDERR_FILENO);
+    close(pipe_fds[0]);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(pipe_fds[1]);
+  std::string text;
+  char buffer[4096];
+  ssize_t n = 0;
+  while ((n = read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR)) {
+    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(pipe_fds[0]);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return text;
+}
+
+// --print-chain: the launch's per-tick chain from the ports each process declares (--print-ports
+// with the launch's own arguments: --state-source changes them); refused when it cannot run.
+int print_chain(const Run& run, const std::optional<std::string>& host) {
+  std::vector<launch::NodePorts> nodes;
+  std::vector<std::string> watchers;
+  for (const auto& spec : run.description.processes) {
+    if (host && spec.host != *host) continue;
+    auto arguments = arguments_of(run, spec);
+    arguments.push_back("--print-ports");
+    const auto ports = output_of(launch::find_executable(spec.executable, run.self), arguments);
+    if (ports) {
+      nodes.push_back(launch::parse_ports(spec.name, *ports));
+    } else {
+      watchers.push_back(spec.name + " (" + spec.executable + ")");
+    }
+  }
+  const auto chain = launch::order_chain(nodes);
+  std::printf("per-tick chain of launch '%s' (%s), tick k:\n%s", run.description.name.c_str(),
+              run.description.source.c_str(), launch::describe_chain(chain).c_str());
+  std::string outside;
+  for (const auto& name : watchers) outside += (outside.empty() ? "" : ", ") + name;
+  if (!outside.empty()) std::printf("outside the chain (no ports declared): %s\n", outside.c_str());
+  return 0;
+}
+
 // --check: what a start would resolve (arguments, executables), printed, and nothing started.
 int check(const Run& run, const std::optional<std::string>& host) {
   std::string plan;
@@ -145,6 +211,7 @@ int launch_main(const runtime::CommandLine& command_line) {
   run.variables = {{"out", out}, {"launch_dir", description.directory}, {"source_dir", GROOVE_SOURCE_DIR},
                    {"host", host.value_or("")}};
   if (command_line.has("check")) return check(run, host);
+  if (command_line.has("print-chain")) return print_chain(run, host);
   fs::create_directories(out);
 
   runtime::DdsOptions dds = command_line.dds_options();
@@ -226,7 +293,7 @@ int launch_main(const runtime::CommandLine& command_line) {
 int main(int argc, char** argv) {
   return groove::runtime::run_main(
       "groove-launch", argc, argv,
-      "groove-launch FILE [--set key=value ...] [--without NAME ...] [--host NAME] [--out DIR] [--check]\n"
+      "groove-launch FILE [--set key=value ...] [--without NAME ...] [--host NAME] [--out DIR] [--check | --print-chain]\n"
       "  --set reaches every process whose parameter file has the key, after the process's own arguments\n"
       "  (so it overrides a --set written in the launch file); a key no process has is an error.",
       {{"host", groove::runtime::OptionKind::kValue, "start only the processes of this host group"},
@@ -235,6 +302,10 @@ int main(int argc, char** argv) {
         "leave this process (or after-step) out, e.g. recorder, report; not one that ends the launch"},
        {"check", groove::runtime::OptionKind::kFlag,
         "validate the launch with the --set and --without options (parameter files, keys, variables, "
-        "executables), print what would start, and exit without starting anything"}},
+        "executables), print what would start, and exit without starting anything"},
+       {"print-chain", groove::runtime::OptionKind::kFlag,
+        "print the per-tick chain (which process takes which input of which tick) from the ports each "
+        "process declares, and exit; refused when the chain cannot run (an input nobody publishes, a "
+        "cycle without a lag)"}},
       launch_main);
 }

@@ -17,16 +17,16 @@
 #include <string>
 
 #include "groove/model/urdf.hpp"
+#include "groove/planning/bridge_gate.hpp"
+#include "groove/planning/contact_source.hpp"
 #include "groove/planning/crawl_planner.hpp"
 #include "groove/runtime/command_line.hpp"
 #include "groove/runtime/conversions.hpp"
-#include "groove/runtime/hal_rate_check.hpp"
 #include "groove/runtime/heartbeat.hpp"
 #include "groove/runtime/log.hpp"
 #include "groove/runtime/pubsub.hpp"
 #include "groove/runtime/reject_counter.hpp"
-#include "groove/runtime/shutdown.hpp"
-#include "groove/runtime/tick_sync.hpp"
+#include "groove/runtime/ticked_node.hpp"
 #include "groove/terrain/terrain_yaml.hpp"
 
 namespace {
@@ -115,10 +115,17 @@ void submit(planning::CrawlPlanner& planner, const OperatorCommand& command, con
                planning::to_string(status), to_string(planner.mode()));
 }
 
+// The planner's tick inputs, one per port of its shell (operator/command and hal/status are events).
+std::array<runtime::InputDecl, 2> inputs(StateSource source) {
+  return {{{runtime::topics::kHalState.name, 0}, {runtime::BaseStatePort::topic(source), 0}}};
+}
+
 int planner_main(const runtime::CommandLine& command_line) {
-  const auto source = command_line.value("state-source").value_or("estimator");
-  if (source != "estimator" && source != "ground-truth") {
-    throw runtime::UsageError("--state-source must be 'estimator' or 'ground-truth'");
+  const StateSource source = runtime::parse_state_source(command_line.value("state-source"));
+  const auto declared = inputs(source);
+  if (command_line.has("print-ports")) {
+    runtime::print_ports(stdout, {declared[0], declared[1]}, {runtime::topics::kPlannerReference.name});
+    return 0;
   }
   const auto auto_start = command_line.value("auto-start");
   if (auto_start && *auto_start != "stand" && *auto_start != "crawl") {
@@ -126,18 +133,15 @@ int planner_main(const runtime::CommandLine& command_line) {
   }
   const auto parameters = command_line.parameters();
   ShellConfig config = load_config(parameters);
-  // The estimator's contact probability follows the planner's own schedule (a swing foot is never
-  // "in contact" for it), so with the estimator touch-down comes from the joint torques.
-  const bool torque_contact = config.contact_source == "joint_torque" ||
-                              (config.contact_source == "auto" && source == "estimator");
-  config.planner.contact_source =
-      torque_contact ? planning::ContactSource::kJointTorque : planning::ContactSource::kProbability;
-  if (config.contact_source == "probability" && source == "estimator") {
+  const planning::ContactSourceChoice contact = planning::choose_contact_source(config.contact_source, source);
+  config.planner.contact_source = contact.source;
+  const bool torque_contact = contact.source == planning::ContactSource::kJointTorque;
+  if (contact.blind_to_touch_down) {
     GROOVE_LOG_WARN("touch_down.contact_source 'probability' with the estimator: its contact flags follow the "
                     "planner's schedule, so a swing foot may never report its touch-down");
   }
   GROOVE_LOG_INFO("parameters (%s):\n%s", parameters.source().c_str(), parameters.describe().c_str());
-  if (source == "ground-truth") GROOVE_LOG_WARN("state source: sim/ground_truth (simulation only)");
+  if (source == StateSource::kGroundTruth) GROOVE_LOG_WARN("state source: sim/ground_truth (simulation only)");
 
   const model::Model model = model::load_urdf(config.urdf);
   planning::CrawlPlanner planner(model, model::load_joint_map(config.joint_map));
@@ -154,17 +158,16 @@ int planner_main(const runtime::CommandLine& command_line) {
 
   runtime::Participant participant(command_line.dds_options(), "groove-planner");
   runtime::HeartbeatPublisher heartbeat(participant, "groove-planner", 1.0 / config.planner.rate_hz);
-  runtime::Subscriber<msg::HalState> hal_reader(participant, runtime::topics::kHalState);
+  runtime::Port<msg::HalState, HalState> hal_port(participant, runtime::topics::kHalState);
+  runtime::BaseStatePort base_port(participant, source);
+  // Events, not inputs of a tick: taken as they come.
   runtime::Subscriber<msg::OperatorCommand> command_reader(participant, runtime::topics::kOperatorCommand);
   runtime::Subscriber<msg::HalStatus> status_reader(participant, runtime::topics::kHalStatus);
-  std::optional<runtime::Subscriber<msg::EstimatorState>> estimate_reader;
-  std::optional<runtime::Subscriber<msg::GroundTruth>> truth_reader;
-  if (source == "estimator") {
-    estimate_reader.emplace(participant, runtime::topics::kEstimatorState);
-  } else {
-    truth_reader.emplace(participant, runtime::topics::kGroundTruth);
-  }
   runtime::Publisher<msg::PlannerReference> reference_writer(participant, runtime::topics::kPlannerReference);
+  // Plan time is tick / rate_hz: the shell stops the planner rather than run behind a bridge at
+  // another rate.
+  runtime::TickedNode node({config.input_timeout, config.input_slack_ticks, config.planner.rate_hz}, declared,
+                           heartbeat, hal_port, base_port);
 
   if (auto_start) {
     OperatorCommand start;
@@ -175,136 +178,67 @@ int planner_main(const runtime::CommandLine& command_line) {
   }
 
   // Messages and plain values live here for the whole run: nothing is allocated per tick.
-  msg::HalState hal_msg;
-  msg::EstimatorState estimate_msg;
-  msg::GroundTruth truth_msg;
   msg::OperatorCommand command_msg;
   msg::PlannerReference reference_msg;
-  HalState hal;
-  BaseState base;
-  GroundTruth truth;
   OperatorCommand command;
   PlannerReference reference;
   msg::HalStatus status_msg;
   HalStatus bridge_status;
-  bool bridge_active = false;
-  bool bridge_heard = false;  // a hal/status has come: before, commands are submitted at once
-  std::optional<OperatorCommand> held_command;
-  runtime::RejectCounter hal_rejects("hal/state"), base_rejects("base state"), command_rejects("operator/command"),
-      status_rejects("hal/status");
-
-  runtime::TickSynchronizer<HalState, BaseState> sync({0, 0}, config.input_timeout, config.input_slack_ticks);
-  // Plan time is tick / rate_hz: the planner stops rather than run behind a bridge at another rate.
-  runtime::HalRateCheck rate_check(config.planner.rate_hz);
-  std::uint64_t published = 0, skipped = 0;
+  planning::BridgeGate gate;
+  runtime::RejectCounter command_rejects("operator/command"), status_rejects("hal/status");
   PlannerMode last_mode = planner.mode();
-  heartbeat.set_state(ProcessState::kReady);
-
-  while (!runtime::shutdown_requested()) {
-    // Sleep on the reader that holds the pending tick back (in lockstep the robot waits for it).
-    const bool base_missing = sync.pending() && sync.first_missing(*sync.pending()) == 1;
-    if (base_missing && estimate_reader) {
-      estimate_reader->wait(20ms);
-    } else if (base_missing) {
-      truth_reader->wait(20ms);
-    } else {
-      hal_reader.wait(20ms);
-    }
-    if (runtime::reset_if_clock_lost(sync, hal_reader)) {
-      planner.reset();
-      rate_check.reset();
-    }
-    runtime::drain(hal_reader, hal_msg, hal, hal_rejects, [&](const HalState& sample) {
-      rate_check.observe(sample.tick, sample.stamp_ns);
-      return sync.offer<0>(sample.tick, sample);
-    });
-    if (rate_check.status() == runtime::HalRateStatus::kMismatch) break;
-    if (estimate_reader) {
-      runtime::drain(*estimate_reader, estimate_msg, base, base_rejects,
-                     [&](const BaseState& sample) { return sync.offer<1>(sample.tick, sample); });
-    } else {
-      runtime::drain(*truth_reader, truth_msg, truth, base_rejects, [&](const GroundTruth& sample) {
-        return sync.offer<1>(sample.tick, base_state_from_ground_truth(sample));
-      });
-    }
+  // Operator commands and the bridge's mode, drained before each tick is answered.
+  const auto take_events = [&] {
     runtime::drain(command_reader, command_msg, command, command_rejects, [&](const OperatorCommand& sample) {
-      const bool moves = sample.action == OperatorAction::kStand || sample.action == OperatorAction::kCrawl;
-      if (bridge_heard && !bridge_active && moves) {
-        held_command = sample;
+      if (gate.on_command(sample) == planning::BridgeGate::CommandDecision::kHold) {
         GROOVE_LOG_INFO("operator command '%s': held until the bridge is active (it is %s)",
                         action_name(sample.action), to_string(bridge_status.mode));
         return;
       }
-      held_command.reset();
       submit(planner, sample, "operator");
     });
     runtime::drain(status_reader, status_msg, bridge_status, status_rejects, [&](const HalStatus& status) {
-      const bool active = status.mode == HalMode::kActive;
-      bridge_heard = true;
-      if (bridge_active && !active && planner.mode() != PlannerMode::kIdle) {
+      const auto actions = gate.on_status(status.mode, planner.mode() == PlannerMode::kIdle);
+      if (actions.abandon_plan) {
         GROOVE_LOG_WARN("tick %llu: the bridge left active (%s): %s -> idle", static_cast<unsigned long long>(status.tick),
                         status.last_event.data(), to_string(planner.mode()));
         planner.abandon_plan();
         last_mode = planner.mode();
       }
-      bridge_active = active;
-      if (active && held_command) {
-        submit(planner, *held_command, "held operator");
-        held_command.reset();
-      }
+      if (actions.release) submit(planner, *actions.release, "held operator");
     });
-    // Answer the ticks in order; a tick whose inputs never come is skipped after the timeout.
-    while (const auto pending = sync.pending()) {
-      const std::uint64_t k = *pending;
-      const auto status = sync.poll(k, std::chrono::steady_clock::now());
-      if (status == runtime::SyncStatus::kWaiting) break;
-      if (status == runtime::SyncStatus::kTimedOut) {
-        if (++skipped == 1 || skipped % 1000 == 0) {
-          GROOVE_LOG_WARN("tick %llu: no input on input %zu within the timeout (%llu ticks skipped)",
-                          static_cast<unsigned long long>(k), sync.first_missing(k),
-                          static_cast<unsigned long long>(skipped));
+  };
+  const bool rate_ok = node.run(
+      [&](std::uint64_t k, const auto& sync, bool) {
+        const HalState& hal_k = sync.template get<0>();
+        planner.step(sync.template get<1>(), hal_k, k, reference);
+        runtime::to_msg(reference, reference_msg);
+        reference_msg.header().stamp_ns(static_cast<std::uint64_t>(hal_k.stamp_ns));
+        reference_writer.publish(reference_msg);
+        if (planner.mode() != last_mode) {
+          if (planner.mode() == PlannerMode::kHalted) {
+            GROOVE_LOG_ERROR("tick %llu: halted (%s) after %llu steps", static_cast<unsigned long long>(k),
+                             planning::to_string(planner.halt_reason()),
+                             static_cast<unsigned long long>(planner.steps_completed()));
+          } else {
+            GROOVE_LOG_INFO("tick %llu: %s -> %s (%llu steps, %.3f m)", static_cast<unsigned long long>(k),
+                            to_string(last_mode), to_string(planner.mode()),
+                            static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled());
+          }
+          last_mode = planner.mode();
         }
-        sync.answered(k);
-        continue;
-      }
-      const HalState& hal_k = sync.get<0>();
-      planner.step(sync.get<1>(), hal_k, k, reference);
-      runtime::to_msg(reference, reference_msg);
-      reference_msg.header().stamp_ns(static_cast<std::uint64_t>(hal_k.stamp_ns));
-      reference_writer.publish(reference_msg);
-      ++published;
-      if (planner.mode() != last_mode) {
-        if (planner.mode() == PlannerMode::kHalted) {
-          GROOVE_LOG_ERROR("tick %llu: halted (%s) after %llu steps", static_cast<unsigned long long>(k),
-                           planning::to_string(planner.halt_reason()),
-                           static_cast<unsigned long long>(planner.steps_completed()));
-        } else {
-          GROOVE_LOG_INFO("tick %llu: %s -> %s (%llu steps, %.3f m)", static_cast<unsigned long long>(k),
-                          to_string(last_mode), to_string(planner.mode()),
-                          static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled());
-        }
-        last_mode = planner.mode();
-      }
-      heartbeat.set_last_tick(k);
-      heartbeat.set_state(planner.mode() == PlannerMode::kIdle     ? ProcessState::kReady
-                          : planner.mode() == PlannerMode::kHalted ? ProcessState::kDegraded
-                                                                   : ProcessState::kRunning);
-      sync.answered(k);
-    }
-  }
-  const bool wrong_rate = rate_check.status() == runtime::HalRateStatus::kMismatch;
-  if (wrong_rate) {
-    heartbeat.set_state(ProcessState::kFault);
-    GROOVE_LOG_ERROR("%s", rate_check.mismatch_message(parameters.source()).c_str());
-  }
+        return planner.mode() == PlannerMode::kIdle     ? ProcessState::kReady
+               : planner.mode() == PlannerMode::kHalted ? ProcessState::kDegraded
+                                                        : ProcessState::kRunning;
+      },
+      [&] { planner.reset(); }, parameters.source(), take_events);
   GROOVE_LOG_INFO("stopping: %llu references published, %llu ticks skipped, %llu steps, %.3f m; rejected %llu "
                   "hal/state, %llu base state, %llu operator/command",
-                  static_cast<unsigned long long>(published), static_cast<unsigned long long>(skipped),
+                  static_cast<unsigned long long>(node.answered()), static_cast<unsigned long long>(node.skipped()),
                   static_cast<unsigned long long>(planner.steps_completed()), planner.distance_travelled(),
-                  static_cast<unsigned long long>(hal_rejects.count()),
-                  static_cast<unsigned long long>(base_rejects.count()),
+                  static_cast<unsigned long long>(node.rejected<0>()), static_cast<unsigned long long>(node.rejected<1>()),
                   static_cast<unsigned long long>(command_rejects.count()));
-  return wrong_rate ? 1 : 0;
+  return rate_ok ? 0 : 1;
 }
 
 }  // namespace
@@ -316,6 +250,8 @@ int main(int argc, char** argv) {
       {{"state-source", groove::runtime::OptionKind::kValue,
         "base state from 'estimator' (default) or 'ground-truth' (sim/ground_truth, simulation only)"},
        {"auto-start", groove::runtime::OptionKind::kValue,
-        "act as if the operator had commanded 'stand' or 'crawl' (scenario.step_length_m) at start-up"}},
+        "act as if the operator had commanded 'stand' or 'crawl' (scenario.step_length_m) at start-up"},
+       {"print-ports", groove::runtime::OptionKind::kFlag,
+        "print the inputs (topic, lag, kind) and outputs of this process's per-tick chain and exit"}},
       planner_main);
 }

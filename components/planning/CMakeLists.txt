@@ -1,8 +1,11 @@
 # groove::planning — the quasi-static crawl planner: mode machine, CoM shifts inside the support
 # triangles, swing-foot trajectories, touch-down handling, terrain normals (from a terrain
-# description or estimated from the footholds). No middleware here.
+# description or estimated from the footholds), the gate between operator commands and the bridge's
+# mode. No middleware here.
 groove_add_component(planning
   SOURCES
+    src/bridge_gate.cpp
+    src/contact_source.cpp
     src/crawl_config.cpp
     src/crawl_planner.cpp
     src/foothold_model.cpp

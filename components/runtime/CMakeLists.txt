@@ -7,7 +7,7 @@ groove_add_component(runtime
     src/participant.cpp src/message_registry.cpp src/qos.cpp src/fault_injection.cpp
     src/hal_conversions.cpp src/control_conversions.cpp src/estimation_conversions.cpp
     src/planning_conversions.cpp src/operator_conversions.cpp src/system_conversions.cpp
-    src/sim_conversions.cpp src/hal_rate_check.cpp
+    src/sim_conversions.cpp src/hal_rate_check.cpp src/ports.cpp src/ticked_node.cpp
   DEPS groove::msgs groove::types Eigen3::Eigen yaml-cpp
   PRIVATE_DEPS groove::config)
 target_compile_definitions(groove_runtime PRIVATE

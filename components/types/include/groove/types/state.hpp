@@ -111,6 +111,10 @@ struct GroundTruth {
   std::array<double, kNumLegs> mu_contact{};
 };
 
+// Where a component takes the base state from: estimator/state, or sim/ground_truth (simulation
+// only, `--state-source ground-truth`).
+enum class StateSource : std::uint8_t { kEstimator = 0, kGroundTruth = 1 };
+
 // The base state a component uses when started with `--state-source ground-truth` (simulation
 // only): what the simulator knows, marked converged.
 inline BaseState base_state_from_ground_truth(const GroundTruth& truth) {
