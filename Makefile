@@ -107,8 +107,10 @@ LSAN_TEST_OPTIONS ?= suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_sup
 # would exceed. crawl_lockstep_deterministic still runs the same launch (bridge, wbc, planner,
 # scenario) for 0.2 m, twice, under ASan. `make test-asan ASAN_CTEST_EXCLUDE=` runs them too.
 ASAN_CTEST_EXCLUDE ?= ^crawl_.*_2m$$
+# No NDEBUG: the debug-build checks of the model's and the QP's entry points (groove/types/check.hpp)
+# and Eigen's own assertions are on under the sanitizers.
 test-asan: deps
-	@cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG $(DEBUG_PREFIX_MAP)" \
+	@cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 $(DEBUG_PREFIX_MAP)" \
 	  -DGROOVE_SANITIZE=ON -DGROOVE_BUILD_BENCHMARKS=OFF -DGROOVE_WERROR=OFF > $(ASAN_BUILD_DIR).configure.log 2>&1 \
 	  || { cat $(ASAN_BUILD_DIR).configure.log; exit 1; }
 	@cmake --build $(ASAN_BUILD_DIR) -j $(JOBS)

@@ -145,8 +145,8 @@ int planner_main(const runtime::CommandLine& command_line) {
 
   const model::Model model = model::load_urdf(config.urdf);
   planning::CrawlPlanner planner(model, model::load_joint_map(config.joint_map));
-  std::optional<sim::Terrain> terrain;
-  if (!config.terrain_file.empty()) terrain.emplace(sim::load_terrain_file(config.terrain_file));
+  std::optional<terrain::Terrain> terrain;
+  if (!config.terrain_file.empty()) terrain.emplace(terrain::load_terrain_file(config.terrain_file));
   try {
     planner.configure(config.planner, terrain ? &*terrain : nullptr);
   } catch (const std::invalid_argument& error) {

@@ -27,7 +27,7 @@ JointVector joint_vector(const Parameters& p, const std::string& key, Range rang
 
 // A pose of the file with its feet placed on the terrain (start_pose.hpp).
 sim::InitialPose pose(const Parameters& p, const std::string& prefix, const model::Model& model,
-                      const model::JointMap& map, const sim::Terrain& terrain) {
+                      const model::JointMap& map, const terrain::Terrain& terrain) {
   sim::InitialPose pose;
   pose.q_rad = joint_vector(p, prefix + ".joints_rad", {-10.0, 10.0});
   pose.rpy_rad = p.get_vector3(prefix + ".rpy_deg", {-180.0, 180.0}) * kDegToRad;
@@ -179,10 +179,10 @@ LoadedBridge load_bridge(const Parameters& p, const BridgeOverrides& overrides) 
   }
 
   sim::SimConfig& sim = c.sim;
-  sim::WallOverrides walls;
+  terrain::WallOverrides walls;
   walls.angle_deg = p.get_double("sim.wall_angle_deg", {0.0, 89.0});
   walls.mu = p.get_double("sim.wall_mu", {0.0, 5.0});
-  sim.terrain = sim::load_terrain_file(p.get_existing_path("sim.terrain"), walls);
+  sim.terrain = terrain::load_terrain_file(p.get_existing_path("sim.terrain"), walls);
   if (p.get_string("sim.disturbances") != "none") {
     sim.disturbances = sim::load_disturbance_file(p.get_existing_path("sim.disturbances"));
   }

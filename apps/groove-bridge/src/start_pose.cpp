@@ -59,7 +59,7 @@ std::array<double, kNumLegs> foot_radii(const model::Model& model, const model::
 }
 
 // Vertical lift of each foot sphere of the base pose (R_WB, origin at height 0) onto the terrain.
-FootPositions lifted_feet(const sim::Terrain& terrain, const FootPositions& p_BF, const std::array<double, kNumLegs>& radii,
+FootPositions lifted_feet(const terrain::Terrain& terrain, const FootPositions& p_BF, const std::array<double, kNumLegs>& radii,
                           const Eigen::Vector2d& p_WB_xy, const Eigen::Matrix3d& R_WB, const std::string& name,
                           std::array<double, kNumLegs>& lift_m) {
   FootPositions p_WF;
@@ -78,7 +78,7 @@ FootPositions lifted_feet(const sim::Terrain& terrain, const FootPositions& p_BF
 
 }  // namespace
 
-sim::InitialPose place_on_terrain(const model::Model& model, const model::JointMap& map, const sim::Terrain& terrain,
+sim::InitialPose place_on_terrain(const model::Model& model, const model::JointMap& map, const terrain::Terrain& terrain,
                                   const sim::InitialPose& pose, double tilt_fraction, const std::string& name) {
   if (!(tilt_fraction >= 0.0 && tilt_fraction <= 1.0)) {
     throw std::invalid_argument(name + ".terrain_tilt_fraction = " + std::to_string(tilt_fraction) +

@@ -39,7 +39,7 @@ CrawlPlanner::CrawlPlanner(const model::Model& model, const model::JointMapSpec&
   configure(CrawlConfig{});
 }
 
-void CrawlPlanner::configure(const CrawlConfig& c, const sim::Terrain* terrain) {
+void CrawlPlanner::configure(const CrawlConfig& c, const terrain::Terrain* terrain) {
   validate(c);
   config_ = c;
   std::optional<TerrainMap> terrain_map;

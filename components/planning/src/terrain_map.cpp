@@ -8,7 +8,7 @@
 
 namespace groove::planning {
 
-TerrainMap::TerrainMap(sim::Terrain terrain, double foot_radius_m)
+TerrainMap::TerrainMap(terrain::Terrain terrain, double foot_radius_m)
     : terrain_(std::move(terrain)), foot_radius_m_(foot_radius_m) {
   if (!(foot_radius_m >= 0.0) || !std::isfinite(foot_radius_m)) {
     throw std::invalid_argument("TerrainMap: foot radius " + std::to_string(foot_radius_m) + " m must be >= 0");
@@ -26,7 +26,7 @@ int TerrainMap::surface_under(const Eigen::Vector3d& c_W) const {
   int best = -1;
   double best_distance = std::numeric_limits<double>::infinity();
   for (int i = 0; i < terrain_.size(); ++i) {
-    const sim::Surface& s = terrain_.surface(i);
+    const terrain::Surface& s = terrain_.surface(i);
     const double distance = s.signed_distance(c_W);
     if (distance < best_distance && in_bounds(i, c_W - distance * s.n_W)) {
       best = i;
@@ -40,7 +40,7 @@ bool TerrainMap::foot_centre_at(const Eigen::Vector2d& xy_W, Eigen::Vector3d& c_
   bool found = false;
   double best_z = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < terrain_.size(); ++i) {
-    const sim::Surface& s = terrain_.surface(i);
+    const terrain::Surface& s = terrain_.surface(i);
     if (s.n_W.z() < kMinNormalZ) continue;
     // Centre plane: n·(c − p_WS) = r; solve for c_z at (x, y).
     const double z = s.p_WS.z() +

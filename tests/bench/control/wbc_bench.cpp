@@ -70,7 +70,7 @@ Recording record(Scenario scenario) {
     throw std::runtime_error("sim driver: " + std::string(driver.last_error()));
   }
   WholeBodyController wbc(loaded.model, loaded.joint_map, WbcConfig{});
-  const sim::Terrain& ground = loaded.config.sim.terrain;
+  const terrain::Terrain& ground = loaded.config.sim.terrain;
   const double foot_radius_m = loaded.model.collision_spheres().front().radius;
 
   // The 3-foot scenario: CoM shift 0..0.5 s, LF lift 0.6..0.8 s, recording from 1.0 s.
@@ -96,7 +96,7 @@ Recording record(Scenario scenario) {
       reference.p_WC = truth.p_WC;
       reference.q_WB = truth.q_WB;
       for (std::size_t i = 0; i < kNumLegs; ++i) {
-        sim::SphereContacts contacts;
+        terrain::SphereContacts contacts;
         ground.contacts(truth.p_WF[i], foot_radius_m + 1e-3, contacts);
         if (contacts.count == 0) throw std::runtime_error("foot " + std::to_string(i) + " is not on the terrain");
         reference.n_W[i] = contacts.contacts[0].n_W;

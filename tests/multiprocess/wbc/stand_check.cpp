@@ -33,7 +33,7 @@ double number(const runtime::CommandLine& cl, const char* name, double fallback)
 int stand_main(const runtime::CommandLine& cl) {
   const auto terrain_file = cl.value("terrain");
   if (!terrain_file) throw runtime::UsageError("--terrain FILE is required");
-  const sim::Terrain terrain = sim::load_terrain_file(*terrain_file);
+  const terrain::Terrain terrain = terrain::load_terrain_file(*terrain_file);
   const double duration_s = number(cl, "duration-s", 10.0);
   const double settle_s = number(cl, "settle-s", 1.0);
   const double mu = number(cl, "mu", 0.5);
@@ -101,7 +101,7 @@ int stand_main(const runtime::CommandLine& cl) {
         reference.p_WC = truth.p_WC;
         reference.q_WB = truth.q_WB;
         for (std::size_t i = 0; i < kNumLegs; ++i) {
-          sim::SphereContacts contacts;
+          terrain::SphereContacts contacts;
           // The bridge's start pose puts every foot on the terrain; 1 mm leaves room for the
           // ticks that may pass before this process sees its first sample.
           terrain.contacts(truth.p_WF[i], kFootRadius + 0.001, contacts);

@@ -34,8 +34,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // feet to their HFE limits during the swing and the planner shortens them.
 constexpr double kStep = 0.15;
 
-sim::Terrain flat_ground() { return sim::Terrain({sim::make_flat("ground", 0.0, 0.8)}); }
-sim::Terrain vgroove() { return sim::load_terrain_file(testing::source_path("deploy/config/terrain_vgroove50.yaml")); }
+terrain::Terrain flat_ground() { return terrain::Terrain({terrain::make_flat("ground", 0.0, 0.8)}); }
+terrain::Terrain vgroove() { return terrain::load_terrain_file(testing::source_path("deploy/config/terrain_vgroove50.yaml")); }
 
 OperatorCommand command(OperatorAction action, double step_length_m = 0.0, double yaw_rate = 0.0) {
   OperatorCommand c;
@@ -75,8 +75,8 @@ double hull_margin(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, 4
 // The loop: planner tick k on the robot state of tick k, then the robot placed for tick k + 1.
 class Loop {
  public:
-  Loop(const model::Model& model, const model::JointMapSpec& spec, sim::Terrain truth, const CrawlConfig& config,
-       const sim::Terrain* planner_terrain, bool with_controller = false, const control::WbcConfig& wbc_config = {})
+  Loop(const model::Model& model, const model::JointMapSpec& spec, terrain::Terrain truth, const CrawlConfig& config,
+       const terrain::Terrain* planner_terrain, bool with_controller = false, const control::WbcConfig& wbc_config = {})
       : robot(model, spec, std::move(truth), with_controller, wbc_config), planner(model, spec) {
     planner.configure(config, planner_terrain);
   }
@@ -284,7 +284,7 @@ TEST_F(CrawlPlannerTest, DefaultStanceIsHyQsStandingPose) {
 }
 
 TEST_F(CrawlPlannerTest, FlatGroundTwoCycles) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), config(), &terrain);
   const RunChecks c = crawl(loop, 8, kStep);
   expect_static_stability_and_smoothness(c, loop.planner.config());
@@ -314,7 +314,7 @@ TEST_F(CrawlPlannerTest, FlatGroundTwoCycles) {
 // Backwards (a negative forward speed): the mirrored leg order, so that the trailing leg of a side
 // (now the front one) steps first, with every stability and smoothness check of the forward crawl.
 TEST_F(CrawlPlannerTest, FlatGroundBackwardsInTheMirroredLegOrder) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), config(), &terrain);
   const CrawlConfig& c = loop.planner.config();
   loop.stand_nominal(c.com_height_m);
@@ -345,7 +345,7 @@ TEST_F(CrawlPlannerTest, FlatGroundBackwardsInTheMirroredLegOrder) {
 }
 
 TEST_F(CrawlPlannerTest, GrooveWithTerrainDescriptionUsesTheWallNormals) {
-  const sim::Terrain terrain = vgroove();
+  const terrain::Terrain terrain = vgroove();
   Loop loop(model_, spec_, vgroove(), config(), &terrain);
   const RunChecks c = crawl(loop, 8, kStep);
   expect_static_stability_and_smoothness(c, loop.planner.config());
@@ -485,22 +485,22 @@ TEST_F(CrawlPlannerTest, SlidingStanceFeetGiveTheWallsPlanes) {
 
 // Flat ground with a rectangular patch at height patch_z over x ∈ [x0, x1], y ∈ [y0, y1]: a raised
 // block (patch_z > 0) or a pit (patch_z < 0, the ground is absent over the patch).
-sim::Terrain ground_with_patch(double x0, double x1, double y0, double y1, double patch_z) {
+terrain::Terrain ground_with_patch(double x0, double x1, double y0, double y1, double patch_z) {
   static constexpr double inf = std::numeric_limits<double>::infinity();
   const auto box = [](double ax, double bx, double ay, double by) {
     return Eigen::AlignedBox3d(Eigen::Vector3d(ax, ay, -inf), Eigen::Vector3d(bx, by, inf));
   };
-  std::vector<sim::Surface> surfaces;
-  surfaces.push_back(sim::make_flat("patch", patch_z, 0.8, box(x0, x1, y0, y1)));
+  std::vector<terrain::Surface> surfaces;
+  surfaces.push_back(terrain::make_flat("patch", patch_z, 0.8, box(x0, x1, y0, y1)));
   if (patch_z > 0.0) {
-    surfaces.push_back(sim::make_flat("ground", 0.0, 0.8));
+    surfaces.push_back(terrain::make_flat("ground", 0.0, 0.8));
   } else {
-    surfaces.push_back(sim::make_flat("behind", 0.0, 0.8, box(-inf, x0, -inf, inf)));
-    surfaces.push_back(sim::make_flat("ahead", 0.0, 0.8, box(x1, inf, -inf, inf)));
-    surfaces.push_back(sim::make_flat("right", 0.0, 0.8, box(x0, x1, -inf, y0)));
-    surfaces.push_back(sim::make_flat("left", 0.0, 0.8, box(x0, x1, y1, inf)));
+    surfaces.push_back(terrain::make_flat("behind", 0.0, 0.8, box(-inf, x0, -inf, inf)));
+    surfaces.push_back(terrain::make_flat("ahead", 0.0, 0.8, box(x1, inf, -inf, inf)));
+    surfaces.push_back(terrain::make_flat("right", 0.0, 0.8, box(x0, x1, -inf, y0)));
+    surfaces.push_back(terrain::make_flat("left", 0.0, 0.8, box(x0, x1, y1, inf)));
   }
-  return sim::Terrain(std::move(surfaces));
+  return terrain::Terrain(std::move(surfaces));
 }
 
 // The first step (LH) of a crawl whose planner believes the ground flat, onto a patch around
@@ -526,7 +526,7 @@ FirstStep first_step(Loop& loop) {
 }
 
 TEST_F(CrawlPlannerTest, EarlyContactEndsTheSwingWhereTheFootIs) {
-  const sim::Terrain believed = flat_ground();
+  const terrain::Terrain believed = flat_ground();
   Loop loop(model_, spec_, ground_with_patch(-0.28, -0.15, 0.26, 0.39, 0.04), config(), &believed);
   const FirstStep step = first_step(loop);
   ASSERT_EQ(loop.planner.steps_completed(), 1u);
@@ -540,7 +540,7 @@ TEST_F(CrawlPlannerTest, EarlyContactEndsTheSwingWhereTheFootIs) {
 }
 
 TEST_F(CrawlPlannerTest, LateContactIsFoundByTheSearch) {
-  const sim::Terrain believed = flat_ground();
+  const terrain::Terrain believed = flat_ground();
   Loop loop(model_, spec_, ground_with_patch(-0.27, -0.16, 0.26, 0.39, -0.03), config(), &believed);
   const FirstStep step = first_step(loop);
   ASSERT_EQ(loop.planner.steps_completed(), 1u);
@@ -553,7 +553,7 @@ TEST_F(CrawlPlannerTest, LateContactIsFoundByTheSearch) {
 }
 
 TEST_F(CrawlPlannerTest, NoContactWithinTheSearchHaltsSafely) {
-  const sim::Terrain believed = flat_ground();
+  const terrain::Terrain believed = flat_ground();
   Loop loop(model_, spec_, ground_with_patch(-0.27, -0.16, 0.26, 0.39, -0.3), config(), &believed);
   first_step(loop);
   ASSERT_EQ(loop.planner.mode(), PlannerMode::kHalted);
@@ -660,7 +660,7 @@ void expect_lands_and_holds(const SafeStop& stop, const Loop& loop) {
 }
 
 TEST_F(CrawlPlannerTest, SlidingStanceFootInASwingLandsItAndHoldsOnFourFeet) {
-  const sim::Terrain ground = flat_ground();
+  const terrain::Terrain ground = flat_ground();
   Loop loop(model_, spec_, ground, config(), &ground);
   const SafeStop stop = safe_stop(loop, [](BaseState& base) { base.status = EstimatorStatus::kDegraded; });
   EXPECT_EQ(stop.reason, HaltReason::kStanceFootSliding);
@@ -671,7 +671,7 @@ TEST_F(CrawlPlannerTest, SlidingStanceFootInASwingLandsItAndHoldsOnFourFeet) {
 }
 
 TEST_F(CrawlPlannerTest, TrunkOrientationOffItsReferenceInASwingLandsItAndHoldsOnFourFeet) {
-  const sim::Terrain ground = flat_ground();
+  const terrain::Terrain ground = flat_ground();
   Loop loop(model_, spec_, ground, config(), &ground);
   const double roll = loop.planner.config().max_orientation_error_rad * 1.2;
   const SafeStop stop = safe_stop(loop, [&](BaseState& base) {
@@ -683,7 +683,7 @@ TEST_F(CrawlPlannerTest, TrunkOrientationOffItsReferenceInASwingLandsItAndHoldsO
 }
 
 TEST_F(CrawlPlannerTest, ShortSlipReportsDoNotStopTheCrawl) {
-  const sim::Terrain ground = flat_ground();
+  const terrain::Terrain ground = flat_ground();
   Loop loop(model_, spec_, ground, config(), &ground);
   // Reports just shorter than the limit, one each 0.5 s: a touch-down's settling does that.
   const auto short_ticks = static_cast<std::uint64_t>(0.9 * loop.planner.config().max_slip_duration_s * 500.0);
@@ -699,7 +699,7 @@ TEST_F(CrawlPlannerTest, ShortSlipReportsDoNotStopTheCrawl) {
 TEST_F(CrawlPlannerTest, JointTorqueContactEstimateDetectsTouchDownAndMatchesTheControllerForces) {
   CrawlConfig c = config();
   c.contact_source = ContactSource::kJointTorque;
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   // Pure torque control (no joint impedance, the swing by Cartesian impedance), so the measured
   // torques are exactly the controller's map of its forces.
   control::WbcConfig pure_torque;
@@ -748,7 +748,7 @@ TEST_F(CrawlPlannerTest, CommandTableOfEveryMode) {
       {PlannerMode::kSitDown, {kRejected, kRejected, kIgnored, kIgnored}},
       {PlannerMode::kHalted, {kRejected, kRejected, kRejected, kRejected}},
   }};
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), config(), &terrain);
   loop.stand_nominal(loop.planner.config().com_height_m);
   std::array<bool, 7> seen{};
@@ -795,7 +795,7 @@ TEST_F(CrawlPlannerTest, CommandTableOfEveryMode) {
 }
 
 TEST_F(CrawlPlannerTest, IdleWaitsForAUsableStateAndACommand) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), config(), &terrain);
   loop.stand_nominal(loop.planner.config().com_height_m);
   for (int k = 0; k < 10; ++k) loop.tick();
@@ -813,7 +813,7 @@ TEST_F(CrawlPlannerTest, IdleWaitsForAUsableStateAndACommand) {
 }
 
 TEST_F(CrawlPlannerTest, StopFinishesTheStepThenStands) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), config(), &terrain);
   loop.stand_nominal(loop.planner.config().com_height_m);
   loop.planner.submit(command(OperatorAction::kCrawl, kStep));
@@ -845,7 +845,7 @@ TEST_F(CrawlPlannerTest, StopFinishesTheStepThenStands) {
 TEST_F(CrawlPlannerTest, ScenarioDistanceStopsTheCrawlOnce) {
   CrawlConfig c = config();
   c.stop_after_distance_m = 0.1;
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   Loop loop(model_, spec_, flat_ground(), c, &terrain);
   loop.stand_nominal(c.com_height_m);
   loop.planner.submit(command(OperatorAction::kCrawl, kStep));
@@ -860,7 +860,7 @@ TEST_F(CrawlPlannerTest, ScenarioDistanceStopsTheCrawlOnce) {
 }
 
 TEST_F(CrawlPlannerTest, StandsUpFromRestAndSitsDownWithTheFeetInPlace) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   const CrawlConfig c = config();
   Loop loop(model_, spec_, flat_ground(), c, &terrain);
   loop.stand_nominal(c.sit_com_height_m);
@@ -887,7 +887,7 @@ TEST_F(CrawlPlannerTest, StandsUpFromRestAndSitsDownWithTheFeetInPlace) {
 // must put LH down first, straight down, with the robot held still on the other three feet, and
 // only then rise on four, LH's load ramping in.
 TEST_F(CrawlPlannerTest, StandUpWithAFootInTheAirPutsItDownFirst) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   const CrawlConfig c = config();
   Loop loop(model_, spec_, flat_ground(), c, &terrain);
   const std::size_t lh = static_cast<std::size_t>(index(Leg::LH));
@@ -938,7 +938,7 @@ TEST_F(CrawlPlannerTest, StandUpWithAFootInTheAirPutsItDownFirst) {
 // ---- trunk orientation ---------------------------------------------------------------------------
 
 TEST_F(CrawlPlannerTest, YawFollowsTheCommandAndTheTrunkStaysLevel) {
-  const sim::Terrain terrain = flat_ground();
+  const terrain::Terrain terrain = flat_ground();
   const CrawlConfig c = config();
   Loop loop(model_, spec_, flat_ground(), c, &terrain);
   loop.stand_nominal(c.com_height_m);
@@ -954,7 +954,7 @@ TEST_F(CrawlPlannerTest, YawFollowsTheCommandAndTheTrunkStaysLevel) {
 }
 
 TEST_F(CrawlPlannerTest, FollowSlopeAlignsTheTrunkWithTheFootholds) {
-  const sim::Terrain incline({sim::make_incline("slope", 15 * kDeg, 0.0, Eigen::Vector3d::Zero(), 0.7)});
+  const terrain::Terrain incline({terrain::make_incline("slope", 15 * kDeg, 0.0, Eigen::Vector3d::Zero(), 0.7)});
   for (const bool follow : {false, true}) {
     CrawlConfig c = config();
     c.follow_slope = follow;

@@ -46,7 +46,7 @@ TEST_F(FootholdModelTest, KnownTerrainGivesEachFootItsSurfaceNormal) {
   const double angle = 20.0 * std::numbers::pi / 180.0;
   // An incline rising towards +y, bounded to |x| ≤ 1 m.
   const Eigen::AlignedBox3d bounds(Eigen::Vector3d(-1.0, -5.0, -5.0), Eigen::Vector3d(1.0, 5.0, 5.0));
-  const sim::Terrain terrain({sim::make_incline("incline", angle, std::numbers::pi / 2, Eigen::Vector3d::Zero(), 0.7,
+  const terrain::Terrain terrain({terrain::make_incline("incline", angle, std::numbers::pi / 2, Eigen::Vector3d::Zero(), 0.7,
                                                 bounds)});
   const TerrainMap map(terrain, kFootRadius);
   const Eigen::Vector3d n_true(0.0, -std::sin(angle), std::cos(angle));

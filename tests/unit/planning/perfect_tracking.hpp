@@ -41,7 +41,7 @@ class PerfectTracking {
  public:
   // with_controller: measured torques from the whole-body controller with `wbc_config` (else the
   // legs' own gravity torques, i.e. no contact force information).
-  PerfectTracking(const model::Model& model, const model::JointMapSpec& spec, sim::Terrain terrain,
+  PerfectTracking(const model::Model& model, const model::JointMapSpec& spec, terrain::Terrain terrain,
                   bool with_controller = false, const control::WbcConfig& wbc_config = {})
       : model_(model),
         map_(model, spec),
@@ -124,11 +124,11 @@ class PerfectTracking {
   const HalState& hal() const { return hal_; }
   const GrfReport& grf() const { return report_; }
   const FootPositions& feet() const { return feet_; }
-  const sim::Terrain& terrain() const { return terrain_; }
+  const terrain::Terrain& terrain() const { return terrain_; }
 
  private:
   bool touches(const Eigen::Vector3d& c) const {
-    sim::SphereContacts contacts;
+    terrain::SphereContacts contacts;
     terrain_.contacts(c, kFootRadius + 1e-6, contacts);
     return contacts.count > 0;
   }
@@ -136,7 +136,7 @@ class PerfectTracking {
   // A foot centre inside the terrain moved back out along the deepest surface's normal.
   Eigen::Vector3d out_of_terrain(Eigen::Vector3d c) const {
     for (int pass = 0; pass < 3; ++pass) {
-      sim::SphereContacts contacts;
+      terrain::SphereContacts contacts;
       terrain_.contacts(c, kFootRadius, contacts);
       if (contacts.count == 0) break;
       c += contacts.contacts[0].depth_m * contacts.contacts[0].n_W;
@@ -167,7 +167,7 @@ class PerfectTracking {
   model::LegIk ik_;
   model::Data data_;
   Eigen::VectorXd q_;
-  sim::Terrain terrain_;
+  terrain::Terrain terrain_;
   control::WholeBodyController wbc_;
   bool with_controller_;
   BaseState base_;

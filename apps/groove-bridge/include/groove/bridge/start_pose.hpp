@@ -38,7 +38,7 @@ namespace groove::bridge {
 // Throws std::invalid_argument naming the pose and the foot if a foot has no terrain below it,
 // the feet give no support plane, or a leg cannot reach its foothold within its joint limits.
 sim::InitialPose place_on_terrain(const model::Model& model, const model::JointMap& map,
-                                  const sim::Terrain& terrain, const sim::InitialPose& pose,
+                                  const terrain::Terrain& terrain, const sim::InitialPose& pose,
                                   double tilt_fraction, const std::string& name);
 
 }  // namespace groove::bridge

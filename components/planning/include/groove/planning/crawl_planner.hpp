@@ -10,7 +10,7 @@
 //                             torques (contact forces, ContactSource::kJointTorque)
 //            OperatorCommand  through submit(): stand / crawl (forward and lateral speed or step
 //                             length, yaw rate) / stop / sit down
-//            terrain          optional, at configure(): a terrain description (hal/sim's Terrain)
+//            terrain          optional, at configure(): a terrain description (components/terrain's Terrain)
 //   output   PlannerReference every tick: mode, gait phase, CoM p/v/a, base R_d, ω_d, ω̇_d (world),
 //                             stance flags, per-foot unit normal n_W and μ, per-foot position,
 //                             velocity, acceleration (stance: the foothold at rest; swing: target)
@@ -147,7 +147,7 @@ class CrawlPlanner {
   // Validates and applies the config, takes a copy of the terrain description if one is given
   // (none: terrain planes are estimated), then reset(). Throws std::invalid_argument naming the
   // field and value.
-  void configure(const CrawlConfig& config, const sim::Terrain* terrain = nullptr);
+  void configure(const CrawlConfig& config, const terrain::Terrain* terrain = nullptr);
   // Back to kIdle with no goal; forgets footholds, the gait and the plane estimates.
   void reset();
   // Like reset(), but keeps the terrain plane estimates: for a robot that stopped following the

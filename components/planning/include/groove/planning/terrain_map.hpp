@@ -1,5 +1,5 @@
 #pragma once
-// The planner's view of a terrain description (hal/sim's Terrain: planar surfaces, each one side of
+// The planner's view of a terrain description (components/terrain's Terrain: planar surfaces, each one side of
 // a solid, optionally bounded): where a foot centre rests and the terrain normal there. Foot
 // centres, not contact points: a foot sphere of radius r resting on surface S has its centre on
 // the plane of S shifted by r along its normal.
@@ -19,7 +19,7 @@ class TerrainMap {
   static constexpr double kMinNormalZ = 0.1;
 
   // Copies the terrain. foot_radius_m ≥ 0.
-  TerrainMap(sim::Terrain terrain, double foot_radius_m);
+  TerrainMap(terrain::Terrain terrain, double foot_radius_m);
 
   // The surface a foot centre c_W rests on: among the surfaces whose bounds hold c_W's projection,
   // the one with the smallest signed distance (the union of solids' free-space distance). −1 if
@@ -31,13 +31,13 @@ class TerrainMap {
   // the solids below its surfaces). False when no surface is there.
   bool foot_centre_at(const Eigen::Vector2d& xy_W, Eigen::Vector3d& c_W, Eigen::Vector3d& n_W) const;
 
-  const sim::Terrain& terrain() const { return terrain_; }
+  const terrain::Terrain& terrain() const { return terrain_; }
   double foot_radius() const { return foot_radius_m_; }
 
  private:
   bool in_bounds(int surface, const Eigen::Vector3d& p_W) const;
 
-  sim::Terrain terrain_;
+  terrain::Terrain terrain_;
   double foot_radius_m_;
 };
 

@@ -134,18 +134,3 @@ class Terrain {
 };
 
 }  // namespace groove::terrain
-
-// Transitional (Step 13): the terrain was groove::sim's until this step, and code owned by work in
-// progress elsewhere still spells it sim::Terrain (components/planning during its crawl_planner
-// split, apps/groove-planner, apps/groove-bridge, SimConfig in hal/sim/sim_driver.hpp, the planning
-// tests). Remove this block once they say terrain::.
-namespace groove::sim {
-using terrain::make_flat;
-using terrain::make_incline;
-using terrain::make_vgroove;
-using terrain::SphereContacts;
-using terrain::Surface;
-using terrain::SurfaceContact;
-using terrain::Terrain;
-using terrain::VGrooveSpec;
-}  // namespace groove::sim

@@ -54,10 +54,3 @@ Terrain load_terrain_file(const std::string& path, const WallOverrides& walls = 
 Terrain parse_terrain_yaml(std::string_view text, std::string_view source_name, const WallOverrides& walls = {});
 
 }  // namespace groove::terrain
-
-// Transitional (Step 13), as in terrain.hpp.
-namespace groove::sim {
-using terrain::load_terrain_file;
-using terrain::parse_terrain_yaml;
-using terrain::WallOverrides;
-}  // namespace groove::sim

@@ -47,6 +47,16 @@
 
 namespace groove::sim {
 
+// The plant's contacts are against the terrain of components/terrain; its names, imported here.
+using terrain::make_flat;
+using terrain::make_incline;
+using terrain::make_vgroove;
+using terrain::SphereContacts;
+using terrain::Surface;
+using terrain::SurfaceContact;
+using terrain::Terrain;
+using terrain::VGrooveSpec;
+
 struct ContactParameters {
   double stiffness = 2.0e6;                // k, N/m^p
   double exponent = 1.5;                   // p (1.5: Hertz sphere on plane), ≥ 1

@@ -111,7 +111,7 @@ struct SimConfig {
 
   PlantConfig plant;
   ModelMismatch mismatch;
-  Terrain terrain;
+  terrain::Terrain terrain;
   CvodeConfig integrator;    // method and solver settings; rel_tol and abs_tols come from tolerances
   PlantTolerances tolerances;
   double rk4_step_s = 0.0;   // > 0: integrate with the fixed-step RK4 oracle instead of CVODE
