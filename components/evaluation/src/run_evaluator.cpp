@@ -458,7 +458,7 @@ void add_cone_figures(JsonObject& json, const std::string& source, const ConeFig
   json.integer((source + "_grf_contacts").c_str(), c.contacts)
       .number((source + "_grf_in_controller_cone_percent").c_str(), c.in_controller_cone_percent, "%.4f")
       .number((source + "_grf_in_true_cone_percent").c_str(), c.in_true_cone_percent, "%.4f")
-      .number(("max_" + source + "_friction_ratio").c_str(), c.max_friction_ratio, "%.5f")
+      .number(("max_" + source + "_friction_ratio").c_str(), c.max_friction_ratio, "%.7f")
       .string(("max_" + source + "_friction_ratio_foot").c_str(), c.max_friction_ratio_foot)
       .number(("max_" + source + "_friction_ratio_at_s").c_str(), c.max_friction_ratio_at_s, "%.3f");
 }

@@ -28,6 +28,9 @@ def main():
     # sits exactly on the true cone) may round either way: each share is bounded by the count that
     # leaves those contacts out and the count that takes them in.
     edge = 1e-6
+    # summary.json prints the shares with 4 decimals and the ratio with 7 (run_evaluator.cpp):
+    # its value may stand that far from the exact one.
+    kPercentPrinted = 0.5e-4
     contacts = 0
     inside = {"controller": [0, 0], "true": [0, 0]}  # [strict, loose]
     largest = 0.0
@@ -64,10 +67,10 @@ def main():
     for cone in inside:
         key = f"actual_grf_in_{cone}_cone_percent"
         low, high = (100.0 * n / contacts for n in inside[cone])
-        check(key, low - 1e-9 <= summary[key] <= high + 1e-9,
+        check(key, low - kPercentPrinted <= summary[key] <= high + kPercentPrinted,
               f"CSV {low:.4f} .. {high:.4f} ({inside[cone][1] - inside[cone][0]} contacts within {edge:g} of the edge), "
               f"summary.json {summary[key]:.4f}")
-    check("max_actual_friction_ratio", abs(largest - summary["max_actual_friction_ratio"]) <= edge,
+    check("max_actual_friction_ratio", abs(largest - summary["max_actual_friction_ratio"]) <= edge + 0.5e-7,
           f"CSV {largest:.6f}, summary.json {summary['max_actual_friction_ratio']:.6f}")
     if failed:
         sys.exit("cone_share_check: FAIL: " + ", ".join(failed))

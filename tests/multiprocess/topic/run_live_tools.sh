@@ -42,7 +42,8 @@ grep -q "has type 'vendor::msg::Blob', which is not one of groove's" foreign_ech
 cat hz.txt
 grep -Eq '^average rate: [0-9]+\.[0-9]{3}$' hz.txt || fail "hz: no rate line"
 grep -Eq '^	min: [0-9.]+s max: [0-9.]+s std dev: [0-9.]+s window: 50$' hz.txt || fail "hz: no full window of 50"
-"$GROOVE_TOPIC" hz vendor/blob --duration 3.5 > hz_foreign.txt
+# A foreign type is learnt from discovery first: on a loaded machine that can take seconds.
+"$GROOVE_TOPIC" hz vendor/blob --duration 8 > hz_foreign.txt
 grep -q '^average rate: ' hz_foreign.txt || { cat hz_foreign.txt; fail "hz does not measure a foreign topic"; }
 
 "$GROOVE_TOPIC" record --all --duration 3 -o all.mcap > record.log 2>&1 || { cat record.log; fail "record --all"; }
