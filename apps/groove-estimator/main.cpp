@@ -17,7 +17,6 @@
 namespace {
 
 using namespace groove;
-using namespace std::chrono_literals;
 
 struct ShellConfig {
   std::string urdf;

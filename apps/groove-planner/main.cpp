@@ -32,7 +32,6 @@
 namespace {
 
 using namespace groove;
-using namespace std::chrono_literals;
 
 struct ShellConfig {
   std::string urdf;

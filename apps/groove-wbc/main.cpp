@@ -19,7 +19,6 @@
 namespace {
 
 using namespace groove;
-using namespace std::chrono_literals;
 
 struct ShellConfig {
   std::string urdf;

@@ -62,9 +62,6 @@ std::unique_ptr<FaultInjector<Message>> make_injector(std::string_view topic, Fa
   return std::make_unique<FaultInjector<Message>>(*spec);
 }
 
-// Logs the first of a kind and then every 1000th, as RejectCounter does.
-inline bool log_now(std::uint64_t count) { return count == 1 || count % 1000 == 0; }
-
 template <class Message>
 void log_fault_counts(std::string_view topic, const FaultInjector<Message>* injector) {
   if (injector == nullptr) return;
@@ -273,7 +270,7 @@ class Subscriber {
 
   void count_malformed(std::uint64_t rejected) {
     for (; rejected > 0; --rejected) {
-      if (detail::log_now(++malformed_)) {
+      if (log_first_then_every_1000th(++malformed_)) {
         GROOVE_LOG_WARN("%.*s: malformed sample rejected: its CDR payload does not deserialize (%llu rejected so far)",
                         static_cast<int>(topic_name_.size()), topic_name_.data(),
                         static_cast<unsigned long long>(malformed_));

@@ -16,7 +16,7 @@ class RejectCounter {
   explicit RejectCounter(const char* topic) : topic_(topic) {}
 
   void reject(const ConversionResult& result, std::uint64_t tick) {
-    if (log_now(++count_)) {
+    if (log_first_then_every_1000th(++count_)) {
       GROOVE_LOG_WARN("%s tick %llu rejected: field %s is %s (%llu rejected so far)", topic_,
                       static_cast<unsigned long long>(tick), result.field, to_string(result.status),
                       static_cast<unsigned long long>(count_));
@@ -25,7 +25,7 @@ class RejectCounter {
   // A valid sample whose tick is older than the one already held for its input.
   void reject_stale(std::uint64_t tick) {
     ++stale_;
-    if (log_now(++count_)) {
+    if (log_first_then_every_1000th(++count_)) {
       GROOVE_LOG_WARN("%s tick %llu rejected: stale tick (%llu rejected so far, %llu of them stale)", topic_,
                       static_cast<unsigned long long>(tick), static_cast<unsigned long long>(count_),
                       static_cast<unsigned long long>(stale_));
@@ -35,8 +35,6 @@ class RejectCounter {
   std::uint64_t stale() const { return stale_; }
 
  private:
-  static bool log_now(std::uint64_t count) { return count == 1 || count % 1000 == 0; }
-
   const char* topic_;
   std::uint64_t count_ = 0;
   std::uint64_t stale_ = 0;

@@ -12,19 +12,14 @@
 //   - the HAL rate check (the bridge at another rate than this process's bridge.rate_hz: stop,
 //     exit 1 with both rates);
 //   - the heartbeat's tick, the log of skipped ticks (the first, then every 1000th), the stop line.
-// The component's own work is the callback that answers a tick: on_tick(k, answer) with the
-// synchronised samples in answer.get<I>() (answer.has<I>() false for a `latest` input the tick is
-// answered without). Port 0 is the clock (hal/state): its ticks are the ticks answered.
-//
-// `print_ports` writes the table (and the node's outputs) for groove-launch --print-chain, which
-// checks that a launch's per-tick chain can run: every lag-0 input published by a process before
-// it in the chain, no cycle without a lag.
+// The component's own work is the callback that answers a tick: on_tick(k, sync, complete) with
+// the synchronised samples in sync.get<I>() (`complete` false when the tick is answered without a
+// `latest` input). Port 0 is the clock (hal/state): its ticks are the ticks answered. The same
+// table, printed by print_ports (ports.hpp), is what groove-launch --print-chain checks.
 
 #include <array>
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
-#include <initializer_list>
 #include <optional>
 #include <string_view>
 #include <string>
@@ -208,7 +203,7 @@ class TickedNode {
       if (status == SyncStatus::kWaiting) return;
       const std::size_t missing = sync_.first_missing(k);
       if (status == SyncStatus::kTimedOut && inputs_[missing].kind == InputKind::kRequired) {
-        if (log_now(++skipped_)) {
+        if (log_first_then_every_1000th(++skipped_)) {
           GROOVE_LOG_WARN("tick %llu: no input on input %zu (%.*s) within the timeout (%llu ticks skipped)",
                           static_cast<unsigned long long>(k), missing, static_cast<int>(inputs_[missing].topic.size()),
                           inputs_[missing].topic.data(), static_cast<unsigned long long>(skipped_));
@@ -217,7 +212,7 @@ class TickedNode {
         continue;
       }
       const bool complete = status == SyncStatus::kReady;
-      if (!complete && log_now(++incomplete_)) {
+      if (!complete && log_first_then_every_1000th(++incomplete_)) {
         GROOVE_LOG_WARN("tick %llu: no %.*s within the timeout: answered without it (%llu ticks)",
                         static_cast<unsigned long long>(k), static_cast<int>(inputs_[missing].topic.size()),
                         inputs_[missing].topic.data(), static_cast<unsigned long long>(incomplete_));
@@ -229,8 +224,6 @@ class TickedNode {
       sync_.answered(sync_.template tick<0>());
     }
   }
-
-  static bool log_now(std::uint64_t count) { return count == 1 || count % 1000 == 0; }
 
   static constexpr std::chrono::milliseconds kWaitSlice{20};  // SIGINT/SIGTERM are seen within it
 
