@@ -1,7 +1,7 @@
-// The bridge's hal/status report (groove::bridge::StatusReporter) around a real SafetyLayer:
+// The bridge's hal/status report (groove::driver::StatusReporter) around a real SafetyLayer:
 // conversion rejections are counted with the safety layer's, and last_event names the cause of
 // each mode change and rejection.
-#include "groove/bridge/status_report.hpp"
+#include "groove/driver/status_report.hpp"
 
 #include <cstring>
 #include <string>
@@ -16,7 +16,7 @@ namespace {
 TEST(BridgeStatus, CountsConversionRejectsAndNamesEveryEvent) {
   const LoadedBridge loaded = sim::testing::hyq();
   driver::SafetyLayer safety(loaded.config.safety);
-  StatusReporter reporter(loaded.config.safety);
+  driver::StatusReporter reporter(loaded.config.safety);
   HalState state;
   JointCommand command;
   command.q_des_rad = loaded.config.standing_q_rad;
@@ -84,7 +84,7 @@ TEST(BridgeStatus, NamesACommandRateTrip) {
   const std::uint32_t in_window = (config.command_window_ticks - 1) / config.watchdog_ticks;
   ASSERT_LT(in_window, config.min_commands_in_window);
   driver::SafetyLayer safety(config);
-  StatusReporter reporter(config);
+  driver::StatusReporter reporter(config);
   HalState state;
   JointCommand command;
   command.q_des_rad = loaded.config.standing_q_rad;
@@ -117,7 +117,7 @@ TEST(BridgeStatus, NamesACommandRateTrip) {
 }
 
 TEST(BridgeStatus, ReportsPeriodStatisticsPerWindowAndOverruns) {
-  StatusReporter reporter(sim::testing::hyq().config.safety);
+  driver::StatusReporter reporter(sim::testing::hyq().config.safety);
   driver::SafetyOutput out;
   reporter.on_period(0.001);
   reporter.on_period(0.003);
